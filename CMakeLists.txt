@@ -1,0 +1,81 @@
+cmake_minimum_required(VERSION 3.21)
+project(wolfpack VERSION 0.1.0 DESCRIPTION "Compile-time composed factor-graph state estimation (WOLF re-created)" LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WOLFPACK_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(WOLFPACK_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(WOLFPACK_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(WOLFPACK_FIRMWARE_CHECKS "Cross-compile and run the Cortex-M4F checks (needs arm-none-eabi-g++, qemu-system-arm)" ${PROJECT_IS_TOP_LEVEL})
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+# --- wolfpack::wolfpack: meta, lie, state, motion (Eigen only; embedded-safe) ---
+add_library(wolfpack INTERFACE)
+add_library(wolfpack::wolfpack ALIAS wolfpack)
+target_include_directories(wolfpack INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(wolfpack INTERFACE cxx_std_20)
+target_link_libraries(wolfpack INTERFACE Eigen3::Eigen)
+
+# --- wolfpack::json: params/ (nlohmann-json) ---
+find_package(nlohmann_json 3.11 QUIET)
+if(nlohmann_json_FOUND)
+  add_library(wolfpack_json INTERFACE)
+  add_library(wolfpack::json ALIAS wolfpack_json)
+  set_target_properties(wolfpack_json PROPERTIES EXPORT_NAME json)
+  target_link_libraries(wolfpack_json INTERFACE wolfpack nlohmann_json::nlohmann_json)
+endif()
+
+# --- wolfpack::ceres: solver/ceres/ (Ceres + SuiteSparse) ---
+find_package(Ceres 2.1 QUIET)
+if(Ceres_FOUND)
+  add_library(wolfpack_ceres INTERFACE)
+  add_library(wolfpack::ceres ALIAS wolfpack_ceres)
+  set_target_properties(wolfpack_ceres PROPERTIES EXPORT_NAME ceres)
+  target_link_libraries(wolfpack_ceres INTERFACE wolfpack Ceres::ceres)
+endif()
+
+# --- install + export ---
+set(_wolfpack_targets wolfpack)
+if(TARGET wolfpack_json)
+  list(APPEND _wolfpack_targets wolfpack_json)
+endif()
+if(TARGET wolfpack_ceres)
+  list(APPEND _wolfpack_targets wolfpack_ceres)
+endif()
+install(TARGETS ${_wolfpack_targets} EXPORT wolfpackTargets)
+install(DIRECTORY include/wolfpack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(WOLFPACK_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/wolfpack)
+install(EXPORT wolfpackTargets NAMESPACE wolfpack:: DESTINATION ${WOLFPACK_CMAKE_DIR})
+configure_package_config_file(cmake/wolfpackConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/wolfpackConfig.cmake INSTALL_DESTINATION ${WOLFPACK_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/wolfpackConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/wolfpackConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/wolfpackConfigVersion.cmake DESTINATION ${WOLFPACK_CMAKE_DIR})
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/wolfpack)
+
+if(NOT PROJECT_IS_TOP_LEVEL)
+  return()
+endif()
+
+# Warnings as errors on the project's own targets only (never imposed on consumers).
+include(cmake/WolfpackWarnings.cmake)
+
+if(WOLFPACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(WOLFPACK_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(WOLFPACK_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,13 @@
+find_package(benchmark REQUIRED)
+# wolfpack_add_benchmark(<name> <sources...>): Google Benchmark, always optimized (no -march=native).
+function(wolfpack_add_benchmark name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE wolfpack::wolfpack benchmark::benchmark_main)
+  target_compile_options(${name} PRIVATE -O3)
+  wolfpack_warnings(${name})
+endfunction()
+foreach(bench lie)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench}_bench.cpp)
+    wolfpack_add_benchmark(${bench}_bench ${bench}_bench.cpp)
+  endif()
+endforeach()
