@@ -1,0 +1,4 @@
+wolfpack_add_test(meta_tests SOURCES
+  type_list_static.cpp
+  type_list_test.cpp
+  fixed_string_test.cpp)
