@@ -69,9 +69,15 @@ endif()
 # Warnings as errors on the project's own targets only (never imposed on consumers).
 include(cmake/WolfpackWarnings.cmake)
 
+# Cross-builds for the Cortex-M4F (wolfpack_add_firmware_test, usable from tests/ too).
+include(cmake/WolfpackFirmware.cmake)
+
 if(WOLFPACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  if(WOLFPACK_FIRMWARE_ENABLED)
+    add_subdirectory(firmware)
+  endif()
 endif()
 if(WOLFPACK_BUILD_EXAMPLES)
   add_subdirectory(examples)
