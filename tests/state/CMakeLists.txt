@@ -1,0 +1,2 @@
+wolfpack_add_test(state_tests SOURCES
+  time_stamp_test.cpp)

@@ -1,0 +1,110 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "wolfpack/state/time_stamp.hpp"
+#include "wolfpack/state/time_stamp_io.hpp"
+
+using wolfpack::Duration;
+using wolfpack::TimeStamp;
+
+namespace {
+template <class T>
+std::string printed(const T& x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+// Everything is constexpr.
+static_assert(TimeStamp::fromSeconds(1.5).ns() == 1'500'000'000);
+static_assert(TimeStamp::fromSeconds(1.5) - TimeStamp::fromSeconds(0.5) == Duration::fromSeconds(1.0));
+static_assert(wolfpack::secondsText(TimeStamp::fromNanoseconds(-1)).view() == "-0.000000001");
+}  // namespace
+
+TEST_CASE("TimeStamp: from seconds rounds to the nearest nanosecond", "[state][time]") {
+  CHECK(TimeStamp::fromSeconds(0.0).ns() == 0);
+  CHECK(TimeStamp::fromSeconds(0.1).ns() == 100'000'000);
+  CHECK(TimeStamp::fromSeconds(1.2345678904).ns() == 1'234'567'890);  // .4 ns down
+  CHECK(TimeStamp::fromSeconds(1.2345678906).ns() == 1'234'567'891);  // .6 ns up
+  CHECK(TimeStamp::fromSeconds(-1.2345678906).ns() == -1'234'567'891);  // symmetric for negatives
+  CHECK(TimeStamp::fromSeconds(0.4e-9).ns() == 0);
+  CHECK(TimeStamp::fromSeconds(0.6e-9).ns() == 1);
+  CHECK(TimeStamp::fromSeconds(-0.6e-9).ns() == -1);
+  CHECK(TimeStamp::fromSeconds(2.5e-9).ns() == 3);  // the double just above 2.5e-9: away from zero
+}
+
+TEST_CASE("TimeStamp: a Unix-time stamp keeps the nanoseconds the double holds", "[state][time]") {
+  // 1700000000.123456789 is not representable; the nearest double is 1700000000.1234567165374755859375.
+  const double s = 1700000000.123456789;
+  CHECK(TimeStamp::fromSeconds(s).ns() == 1'700'000'000'123'456'717);
+  // The naive product would land on a multiple of 256 ns away.
+  CHECK(static_cast<std::int64_t>(s * 1e9) != 1'700'000'000'123'456'717);
+  // Round trip seconds → ns → seconds returns the same double.
+  CHECK(TimeStamp::fromSeconds(s).seconds() == s);
+}
+
+TEST_CASE("TimeStamp: nanoseconds are exact and seconds() converts both parts", "[state][time]") {
+  const TimeStamp t = TimeStamp::fromNanoseconds(1'000'000'001);
+  CHECK(t.ns() == 1'000'000'001);
+  CHECK(t.seconds() == 1.000000001);
+  CHECK(TimeStamp::fromNanoseconds(-2'500'000'000).seconds() == -2.5);
+  CHECK(TimeStamp().ns() == 0);
+}
+
+TEST_CASE("TimeStamp: unrepresentable seconds are refused or saturated", "[state][time]") {
+  CHECK_FALSE(TimeStamp::tryFromSeconds(std::nan("")).has_value());
+  CHECK_FALSE(TimeStamp::tryFromSeconds(std::numeric_limits<double>::infinity()).has_value());
+  CHECK_FALSE(TimeStamp::tryFromSeconds(1e10).has_value());
+  CHECK_FALSE(Duration::tryFromSeconds(-1e10).has_value());
+  REQUIRE(TimeStamp::tryFromSeconds(12.25).has_value());
+  CHECK(TimeStamp::tryFromSeconds(12.25)->ns() == 12'250'000'000);
+  CHECK(TimeStamp::fromSeconds(std::nan("")).ns() == 0);
+  CHECK(TimeStamp::fromSeconds(1e12).ns() == std::numeric_limits<std::int64_t>::max());
+  CHECK(TimeStamp::fromSeconds(-1e12).ns() == std::numeric_limits<std::int64_t>::min());
+}
+
+TEST_CASE("Duration: arithmetic, negative durations and comparisons", "[state][time]") {
+  const TimeStamp t0 = TimeStamp::fromSeconds(10.0);
+  const TimeStamp t1 = t0 + Duration::fromMilliseconds(250);
+  CHECK((t1 - t0).ns() == 250'000'000);
+  CHECK((t0 - t1).ns() == -250'000'000);
+  CHECK((t0 - t1).seconds() == -0.25);
+  CHECK(abs(t0 - t1) == t1 - t0);
+  CHECK(-(t1 - t0) == t0 - t1);
+  CHECK(t1 - Duration::fromMilliseconds(250) == t0);
+  CHECK(Duration::fromMilliseconds(250) + t0 == t1);
+  CHECK(Duration::fromMicroseconds(3) * 2 == Duration::fromNanoseconds(6000));
+  CHECK(2 * Duration::fromMicroseconds(3) == Duration::fromNanoseconds(6000));
+  CHECK(Duration::fromNanoseconds(7) / 2 == Duration::fromNanoseconds(3));  // truncates
+  CHECK(Duration::fromSeconds(-0.5) < Duration());
+  CHECK(t0 < t1);
+  CHECK(t1 >= t0);
+  CHECK(t0 != t1);
+  TimeStamp t = t0;
+  t += Duration::fromSeconds(1.0);
+  t -= Duration::fromSeconds(0.5);
+  CHECK(t == TimeStamp::fromSeconds(10.5));
+  Duration d = Duration::fromSeconds(1.0);
+  d -= Duration::fromSeconds(3.0);
+  CHECK(d.ns() == -2'000'000'000);
+}
+
+TEST_CASE("TimeStamp: printing is seconds with 9 decimals, from the integer", "[state][time]") {
+  CHECK(printed(TimeStamp::fromSeconds(1.5)) == "1.500000000");
+  CHECK(printed(TimeStamp()) == "0.000000000");
+  CHECK(printed(TimeStamp::fromNanoseconds(1'700'000'000'123'456'789)) == "1700000000.123456789");
+  CHECK(printed(TimeStamp::fromNanoseconds(-1)) == "-0.000000001");
+  CHECK(printed(TimeStamp::fromNanoseconds(-2'500'000'000)) == "-2.500000000");
+  CHECK(printed(Duration::fromMilliseconds(-250)) == "-0.250000000");
+  CHECK(printed(TimeStamp::fromNanoseconds(std::numeric_limits<std::int64_t>::min())) == "-9223372036.854775808");
+  CHECK(printed(TimeStamp::fromNanoseconds(std::numeric_limits<std::int64_t>::max())) == "9223372036.854775807");
+  std::ostringstream os;
+  os.precision(2);
+  os << std::fixed << TimeStamp::fromSeconds(0.125);  // precision and floatfield do not apply
+  CHECK(os.str() == "0.125000000");
+}
