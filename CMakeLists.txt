@@ -12,6 +12,13 @@ option(WOLFPACK_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(WOLFPACK_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(WOLFPACK_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(WOLFPACK_FIRMWARE_CHECKS "Cross-compile and run the Cortex-M4F checks (needs arm-none-eabi-g++, qemu-system-arm)" ${PROJECT_IS_TOP_LEVEL})
+option(WOLFPACK_CHECK_HEADERS "Compile every public header alone (tests/headers)" ON)
+# Sanitizers for the test targets: address,undefined (CI) or thread (for the multi-threaded parts, later).
+set(WOLFPACK_SANITIZE "" CACHE STRING "Sanitizers for the tests: empty, address, undefined, address,undefined or thread")
+set_property(CACHE WOLFPACK_SANITIZE PROPERTY STRINGS "" address undefined "address,undefined" thread)
+if(NOT WOLFPACK_SANITIZE MATCHES "^(|address|undefined|address,undefined|undefined,address|thread)$")
+  message(FATAL_ERROR "WOLFPACK_SANITIZE=${WOLFPACK_SANITIZE}: use address, undefined, address,undefined or thread")
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 

@@ -1,4 +1,10 @@
 find_package(Catch2 2.13 REQUIRED)
+
+# WOLFPACK_SANITIZE (top-level CMakeLists.txt) instruments every target of the test tree.
+if(WOLFPACK_SANITIZE)
+  add_compile_options(-fsanitize=${WOLFPACK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${WOLFPACK_SANITIZE})
+endif()
 include(${PROJECT_SOURCE_DIR}/cmake/WolfpackTesting.cmake)
 
 # One precompiled header shared by every test executable (Eigen + Catch2 dominate compile time).
@@ -12,3 +18,9 @@ foreach(area meta lie state params motion)
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# Infrastructure checks: every public header compiles alone; the installed package works for a consumer.
+if(WOLFPACK_CHECK_HEADERS)
+  add_subdirectory(headers)
+endif()
+add_subdirectory(consumer)
