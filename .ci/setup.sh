@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The README's two commands, on a fresh Debian 12 machine, as root (or with sudo), from the repo root:
+#
+#   bash .ci/setup.sh example   # (a) install the Debian packages, configure, build, run the main example
+#   bash .ci/setup.sh test      # (b) the same set-up, then build and run the whole test suite
+#
+# Package installation is the README's
+#   apt-get update && apt-get install -y cmake g++ libeigen3-dev libceres-dev libsuitesparse-dev catch2 \
+#     nlohmann-json3-dev libbenchmark-dev gcc-arm-none-eabi libnewlib-arm-none-eabi \
+#     libstdc++-arm-none-eabi-newlib qemu-system-arm
+# and is skipped when every package is already installed (so the command also works offline then).
+#
+# Environment (all optional): WOLFPACK_BUILD_DIR (default: build), WOLFPACK_JOBS (default: nproc),
+# WOLFPACK_TIMINGS (a file that gets one "<step> <seconds>" line per step; .ci/run reads it).
+# .ci/run runs command (b) exactly as the README writes it.
+set -euo pipefail
+
+MAIN_EXAMPLE=lie_tour  # the README's main example (examples/<name>.cpp): change it here, nowhere else
+
+PACKAGES=(cmake g++ libeigen3-dev libceres-dev libsuitesparse-dev catch2 nlohmann-json3-dev libbenchmark-dev
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
+
+usage() { echo "usage: bash .ci/setup.sh example|test" >&2; exit 2; }
+[ $# -eq 1 ] || usage
+mode=$1
+case "$mode" in example | test) ;; *) usage ;; esac
+
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+build=${WOLFPACK_BUILD_DIR:-build}
+jobs=${WOLFPACK_JOBS:-$(nproc)}
+
+# timed <step> <command...>: runs it, prints and records its wall time.
+timed() {
+  local step=$1 t0 t1 secs
+  shift
+  echo "==> $step: $*"
+  t0=$(date +%s.%N)
+  "$@"
+  t1=$(date +%s.%N)
+  secs=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }')
+  echo "<== $step: ${secs} s"
+  if [ -n "${WOLFPACK_TIMINGS:-}" ]; then echo "$step $secs" >>"$WOLFPACK_TIMINGS"; fi
+}
+
+install_packages() {
+  local missing=() p sudo=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if [ ${#missing[@]} -eq 0 ]; then
+    echo "all ${#PACKAGES[@]} Debian packages are installed"
+    return
+  fi
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "installing ${missing[*]} needs root (or sudo)" >&2; exit 1; }
+    sudo=(sudo)
+  fi
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get update
+  "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}" </dev/null
+}
+
+timed "$mode.packages" install_packages
+
+if [ "$mode" = example ]; then
+  [ -f "examples/$MAIN_EXAMPLE.cpp" ] || { echo "the main example examples/$MAIN_EXAMPLE.cpp does not exist" >&2; exit 1; }
+  timed example.configure cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DWOLFPACK_BUILD_EXAMPLES=ON
+  timed example.build cmake --build "$build" -j "$jobs" --target "$MAIN_EXAMPLE"
+  timed example.run "$build/examples/$MAIN_EXAMPLE"
+else
+  timed test.configure cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DWOLFPACK_BUILD_TESTS=ON \
+    -DWOLFPACK_BUILD_EXAMPLES=ON -DWOLFPACK_BUILD_BENCHMARKS=ON -DWOLFPACK_FIRMWARE_CHECKS=ON
+  timed test.build cmake --build "$build" -j "$jobs"
+  timed test.ctest ctest --test-dir "$build" --output-on-failure -j "$jobs"
+fi
