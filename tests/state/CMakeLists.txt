@@ -1,2 +1,3 @@
 wolfpack_add_test(state_tests SOURCES
-  time_stamp_test.cpp)
+  time_stamp_test.cpp
+  state_key_test.cpp)
