@@ -6,6 +6,5 @@ add_test(NAME consumer_installed_package COMMAND "${CMAKE_COMMAND}"
   "-DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/project"
   "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer"
   "-DCXX=${CMAKE_CXX_COMPILER}"
-  "-DSOURCE_TREE=${PROJECT_SOURCE_DIR}"
   -P "${CMAKE_CURRENT_SOURCE_DIR}/run_consumer_test.cmake")
 set_tests_properties(consumer_installed_package PROPERTIES LABELS "install" TIMEOUT 600)

@@ -1,5 +1,5 @@
 # ctest driver (tests/consumer/CMakeLists.txt):
-#   cmake -DBUILD_TREE=… -DPROJECT_DIR=… -DWORK_DIR=… -DCXX=… -DSOURCE_TREE=… -P run_consumer_test.cmake
+#   cmake -DBUILD_TREE=… -DPROJECT_DIR=… -DWORK_DIR=… -DCXX=… -P run_consumer_test.cmake
 # cmake --install BUILD_TREE into WORK_DIR/prefix (emptied first), then configure/build/run the
 # consumer project in WORK_DIR/build with only that prefix to find wolfpack in.
 cmake_minimum_required(VERSION 3.21)
@@ -17,6 +17,6 @@ set(_prefix "${WORK_DIR}/prefix")
 step("install the build tree into ${_prefix}" "${CMAKE_COMMAND}" --install "${BUILD_TREE}" --prefix "${_prefix}")
 step("configure the consumer" "${CMAKE_COMMAND}" -S "${PROJECT_DIR}" -B "${WORK_DIR}/build"
   "-DCMAKE_CXX_COMPILER=${CXX}" "-DCMAKE_PREFIX_PATH=${_prefix}" -DCMAKE_BUILD_TYPE=Release
-  "-DWOLFPACK_EXPECTED_PREFIX=${_prefix}" "-DWOLFPACK_SOURCE_TREE=${SOURCE_TREE}")
+  "-DWOLFPACK_EXPECTED_PREFIX=${_prefix}")
 step("build the consumer" "${CMAKE_COMMAND}" --build "${WORK_DIR}/build" -j1)
 step("run the consumer" "${WORK_DIR}/build/consumer")

@@ -4,13 +4,15 @@ project(wolfpack_consumer LANGUAGES CXX)
 
 find_package(wolfpack REQUIRED)
 
-# It must be the installed package, not the source or build tree.
+# It must be the installed package, not the source or build tree (the driver passes the prefix).
 get_target_property(_inc wolfpack::wolfpack INTERFACE_INCLUDE_DIRECTORIES)
-if(WOLFPACK_EXPECTED_PREFIX AND NOT wolfpack_DIR MATCHES "^${WOLFPACK_EXPECTED_PREFIX}/")
-  message(FATAL_ERROR "found wolfpack at ${wolfpack_DIR}, not in the installed prefix ${WOLFPACK_EXPECTED_PREFIX}")
-endif()
-if(WOLFPACK_SOURCE_TREE AND _inc MATCHES "^${WOLFPACK_SOURCE_TREE}")
-  message(FATAL_ERROR "wolfpack::wolfpack points into the source tree: ${_inc}")
+if(WOLFPACK_EXPECTED_PREFIX)
+  foreach(_path IN ITEMS "${wolfpack_DIR}" ${_inc})
+    cmake_path(IS_PREFIX WOLFPACK_EXPECTED_PREFIX "${_path}" NORMALIZE _inside)
+    if(NOT _inside)
+      message(FATAL_ERROR "wolfpack comes from ${_path}, not from the installed prefix ${WOLFPACK_EXPECTED_PREFIX}")
+    endif()
+  endforeach()
 endif()
 message(STATUS "wolfpack ${wolfpack_VERSION} from ${wolfpack_DIR}; headers in ${_inc}")
 
