@@ -5,8 +5,8 @@
 // -fstack-usage. It includes every embedded-safe public header that exists (the generated
 // wolfpack_fw_embedded_headers.hpp, see wolfpack_embedded_headers()), and for every Lie group header
 // present it instantiates the whole group API of docs/conventions.md, Jacobians included, inside an
-// extern "C" function per group: code is generated (not just parsed), and `nm` on the object gives
-// each group's code size. firmware/size_report.cmake then checks the object references no allocation
+// extern "C" entry point per group (one more for state/'s TimeStamp arithmetic): code is generated,
+// not just parsed, and each entry point linked alone gives that part's flash cost. firmware/size_report.cmake then checks the object references no allocation
 // and no exception machinery, has no dynamic stack frames, and reports sizes and the largest frame.
 #include "wolfpack_fw_embedded_headers.hpp"
 
@@ -109,4 +109,15 @@ WOLFPACK_FW_ENTRY(wolfpack_fw_se23, wolfpack::lie::SE23<S>)
 #endif
 #if __has_include(<wolfpack/lie/rn.hpp>)
 WOLFPACK_FW_ENTRY(wolfpack_fw_r3, wolfpack::lie::Rn<S, 3>)
+#endif
+
+// state/: time arithmetic as a motion front-end does it per sample (64-bit nanoseconds, seconds as double).
+#if __has_include(<wolfpack/state/time_stamp.hpp>)
+extern "C" void wolfpack_fw_time_stamp(const S* in, S* out) {
+  const wolfpack::TimeStamp t0 = wolfpack::TimeStamp::fromSeconds(double(in[0]));
+  const wolfpack::Duration dt = wolfpack::Duration::fromSeconds(double(in[1]));
+  const wolfpack::TimeStamp t1 = t0 + dt * 3;
+  out[0] = S((t1 - t0).seconds());
+  out[1] = S(t1.seconds());
+}
 #endif

@@ -15,7 +15,8 @@ if(NOT _rc STREQUAL "0")
 endif()
 message("--- embedded check, Scalar = ${SCALAR} (-Os -DNDEBUG): the object ---\n${_size}")
 
-# Per group: link its entry point alone, keep only what it reaches.
+# Per entry point (a Lie group's whole API with Jacobians; TimeStamp arithmetic): link it alone,
+# keep only what it reaches.
 execute_process(COMMAND "${NM}" --defined-only "${OBJ}" OUTPUT_VARIABLE _nm)
 string(REGEX MATCHALL "T wolfpack_fw_[a-z0-9_]+" _entries "${_nm}")
 get_filename_component(_dir "${OBJ}" DIRECTORY)
@@ -31,7 +32,7 @@ foreach(_entry IN LISTS _entries)
   endif()
   execute_process(COMMAND "${SIZE}" "${_elf}" OUTPUT_VARIABLE _esize)
   string(REGEX MATCH "\n[ \t]*([0-9]+)[ \t]+([0-9]+)[ \t]+([0-9]+)" _m "${_esize}")
-  message("  ${_group}<${SCALAR}>, whole API with Jacobians, linked alone: ${CMAKE_MATCH_1} bytes of flash (text), "
+  message("  ${_group}<${SCALAR}> linked alone: ${CMAKE_MATCH_1} bytes of flash (text), "
     "${CMAKE_MATCH_2} data, ${CMAKE_MATCH_3} bss")
 endforeach()
 if(NOT _entries)
