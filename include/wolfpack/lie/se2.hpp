@@ -219,7 +219,10 @@ class SE2 : public detail::SE2Base<SE2<S>> {
     coeffs_ << x, y, cos(theta), sin(theta);
   }
   /// From a translation and a rotation.
-  SE2(const Translation& t, const SO2<Scalar>& R) { coeffs_ << t, R.coeffs(); }
+  SE2(const Translation& t, const SO2<Scalar>& R) {
+    coeffs_.template head<2>() = t;
+    coeffs_.template tail<2>() = R.coeffs();
+  }
   /// From (x, y, cos θ, sin θ); the rotation part is normalized.
   explicit SE2(const Coeffs& c) : coeffs_(c) { coeffs_.template tail<2>().normalize(); }
   SE2(const Coeffs& c, detail::Unchecked) : coeffs_(c) {}

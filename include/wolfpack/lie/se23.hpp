@@ -97,7 +97,9 @@ class SE23Base : public LieGroupBase<Derived> {
     Angle<Scalar> ang;
     const Vec3 theta = so3::logQuat(coeffs().template tail<4>(), ang);
     Tangent tau;
-    tau << so3::ljacInvTimes(theta, ang, translation()), so3::ljacInvTimes(theta, ang, velocity()), theta;
+    tau.template segment<3>(0) = so3::ljacInvTimes(theta, ang, translation());
+    tau.template segment<3>(3) = so3::ljacInvTimes(theta, ang, velocity());
+    tau.template tail<3>() = theta;
     if (J_tau_self) *J_tau_self = rjacInvFrom(tau, ang);
     return tau;
   }
@@ -106,7 +108,11 @@ class SE23Base : public LieGroupBase<Derived> {
   Point act(const Point& x, Eigen::Matrix<Scalar, 3, 9>* J_out_self = nullptr,
             Eigen::Matrix<Scalar, 3, 3>* J_out_p = nullptr) const {
     const Mat3 R = rotation();
-    if (J_out_self) *J_out_self << R, Mat3::Zero(), -R * skew(x);
+    if (J_out_self) {
+      J_out_self->template leftCols<3>() = R;
+      J_out_self->template middleCols<3>(3).setZero();
+      J_out_self->template rightCols<3>() = -R * skew(x);
+    }
     if (J_out_p) *J_out_p = R;
     return R * x + translation();
   }
@@ -114,12 +120,7 @@ class SE23Base : public LieGroupBase<Derived> {
   /// Ad = [[R, 0, [p]×R], [0, R, [v]×R], [0, 0, R]].
   Jacobian adjoint() const {
     const Mat3 R = rotation();
-    const Mat3 Z = Mat3::Zero();
-    Jacobian A;
-    A << R, Z, skew(translation()) * R,  //
-        Z, R, skew(velocity()) * R,      //
-        Z, Z, R;
-    return A;
+    return blocks(R, skew(translation()) * R, skew(velocity()) * R);
   }
 
   static Jacobian rjac(const Tangent& tau) {
@@ -139,7 +140,9 @@ class SE23Base : public LieGroupBase<Derived> {
   }
   static Tangent vee(const LieAlgebra& m) {
     Tangent t;
-    t << m.template block<3, 1>(0, 4), m.template block<3, 1>(0, 3), m(2, 1), m(0, 2), m(1, 0);
+    t.template segment<3>(0) = m.template block<3, 1>(0, 4);
+    t.template segment<3>(3) = m.template block<3, 1>(0, 3);
+    t.template tail<3>() = Vec3(m(2, 1), m(0, 2), m(1, 0));
     return t;
   }
 
@@ -164,21 +167,22 @@ class SE23Base : public LieGroupBase<Derived> {
   static Jacobian rjacFrom(const Tangent& tau, const Angle<Scalar>& ang) {
     const Vec3 rho = tau.template segment<3>(0), nu = tau.template segment<3>(3), theta = tau.template tail<3>();
     const Mat3 Jr = so3::rjac(theta, ang);
-    const Mat3 Z = Mat3::Zero();
-    Jacobian J;
-    J << Jr, Z, so3::qBlock<Scalar>(-rho, -theta, ang),  //
-        Z, Jr, so3::qBlock<Scalar>(-nu, -theta, ang),    //
-        Z, Z, Jr;
-    return J;
+    return blocks(Jr, so3::qBlock<Scalar>(-rho, -theta, ang), so3::qBlock<Scalar>(-nu, -theta, ang));
   }
   static Jacobian rjacInvFrom(const Tangent& tau, const Angle<Scalar>& ang) {
     const Vec3 rho = tau.template segment<3>(0), nu = tau.template segment<3>(3), theta = tau.template tail<3>();
     const Mat3 Ji = so3::rjacInv(theta, ang);
-    const Mat3 Z = Mat3::Zero();
-    Jacobian J;
-    J << Ji, Z, -Ji * so3::qBlock<Scalar>(-rho, -theta, ang) * Ji,  //
-        Z, Ji, -Ji * so3::qBlock<Scalar>(-nu, -theta, ang) * Ji,    //
-        Z, Z, Ji;
+    return blocks(Ji, -Ji * so3::qBlock<Scalar>(-rho, -theta, ang) * Ji,
+                  -Ji * so3::qBlock<Scalar>(-nu, -theta, ang) * Ji);
+  }
+  /// [[D, 0, Up], [0, D, Uv], [0, 0, D]]: the shape of Ad, Jr and Jr⁻¹.
+  static Jacobian blocks(const Mat3& D, const Mat3& Up, const Mat3& Uv) {
+    Jacobian J = Jacobian::Zero();
+    J.template block<3, 3>(0, 0) = D;
+    J.template block<3, 3>(3, 3) = D;
+    J.template block<3, 3>(6, 6) = D;
+    J.template block<3, 3>(0, 6) = Up;
+    J.template block<3, 3>(3, 6) = Uv;
     return J;
   }
 
@@ -220,9 +224,9 @@ class SE23 : public detail::SE23Base<SE23<S>> {
   /// The identity.
   SE23() : SE23(Base::identity()) {}
   /// From position, velocity and orientation (normalized).
-  SE23(const Translation& p, const Velocity& v, const Quaternion& q) { coeffs_ << p, v, q.coeffs().normalized(); }
+  SE23(const Translation& p, const Velocity& v, const Quaternion& q) { set(p, v, q.coeffs().normalized()); }
   /// From position, velocity and orientation.
-  SE23(const Translation& p, const Velocity& v, const SO3<Scalar>& R) { coeffs_ << p, v, R.coeffs(); }
+  SE23(const Translation& p, const Velocity& v, const SO3<Scalar>& R) { set(p, v, R.coeffs()); }
   /// From (p, v, qx qy qz qw); the quaternion is normalized.
   explicit SE23(const Coeffs& c) : coeffs_(c) { coeffs_.template tail<4>().normalize(); }
   SE23(const Coeffs& c, detail::Unchecked) : coeffs_(c) {}
@@ -231,6 +235,11 @@ class SE23 : public detail::SE23Base<SE23<S>> {
   Scalar* data() { return coeffs_.data(); }
 
  private:
+  void set(const Translation& p, const Velocity& v, const Eigen::Matrix<Scalar, 4, 1>& q) {
+    coeffs_.template segment<3>(0) = p;
+    coeffs_.template segment<3>(3) = v;
+    coeffs_.template tail<4>() = q;
+  }
   Coeffs coeffs_;
 };
 

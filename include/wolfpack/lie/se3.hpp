@@ -96,7 +96,8 @@ class SE3Base : public LieGroupBase<Derived> {
     const Vec3 rho = so3::ljacInvTimes(theta, ang, Vec3(coeffs().template head<3>()));
     if (J_tau_self) *J_tau_self = rjacInvFrom(rho, theta, ang);
     Tangent tau;
-    tau << rho, theta;
+    tau.template head<3>() = rho;
+    tau.template tail<3>() = theta;
     return tau;
   }
 
@@ -105,7 +106,10 @@ class SE3Base : public LieGroupBase<Derived> {
             Eigen::Matrix<Scalar, 3, 3>* J_out_p = nullptr) const {
     if (J_out_self || J_out_p) {
       const Mat3 R = rotation();
-      if (J_out_self) *J_out_self << R, -R * skew(x);
+      if (J_out_self) {
+        J_out_self->template leftCols<3>() = R;
+        J_out_self->template rightCols<3>() = -R * skew(x);
+      }
       if (J_out_p) *J_out_p = R;
       return R * x + translation();
     }
@@ -116,7 +120,10 @@ class SE3Base : public LieGroupBase<Derived> {
   Jacobian adjoint() const {
     const Mat3 R = rotation();
     Jacobian A;
-    A << R, skew(translation()) * R, Mat3::Zero(), R;
+    A.template topLeftCorner<3, 3>() = R;
+    A.template topRightCorner<3, 3>() = skew(translation()) * R;
+    A.template bottomLeftCorner<3, 3>().setZero();
+    A.template bottomRightCorner<3, 3>() = R;
     return A;
   }
 
@@ -138,7 +145,8 @@ class SE3Base : public LieGroupBase<Derived> {
   }
   static Tangent vee(const LieAlgebra& m) {
     Tangent t;
-    t << m.template topRightCorner<3, 1>(), m(2, 1), m(0, 2), m(1, 0);
+    t.template head<3>() = m.template topRightCorner<3, 1>();
+    t.template tail<3>() = Vec3(m(2, 1), m(0, 2), m(1, 0));
     return t;
   }
 
@@ -160,14 +168,19 @@ class SE3Base : public LieGroupBase<Derived> {
 
   static Jacobian rjacFrom(const Vec3& rho, const Vec3& theta, const Angle<Scalar>& ang) {
     const Mat3 Jr = so3::rjac(theta, ang);
-    Jacobian J;
-    J << Jr, so3::qBlock<Scalar>(-rho, -theta, ang), Mat3::Zero(), Jr;
-    return J;
+    return upperTriangular(Jr, so3::qBlock<Scalar>(-rho, -theta, ang));
   }
   static Jacobian rjacInvFrom(const Vec3& rho, const Vec3& theta, const Angle<Scalar>& ang) {
     const Mat3 Ji = so3::rjacInv(theta, ang);
+    return upperTriangular(Ji, -Ji * so3::qBlock<Scalar>(-rho, -theta, ang) * Ji);
+  }
+  /// [[D, U], [0, D]]
+  static Jacobian upperTriangular(const Mat3& D, const Mat3& U) {
     Jacobian J;
-    J << Ji, -Ji * so3::qBlock<Scalar>(-rho, -theta, ang) * Ji, Mat3::Zero(), Ji;
+    J.template topLeftCorner<3, 3>() = D;
+    J.template topRightCorner<3, 3>() = U;
+    J.template bottomLeftCorner<3, 3>().setZero();
+    J.template bottomRightCorner<3, 3>() = D;
     return J;
   }
 
@@ -206,11 +219,11 @@ class SE3 : public detail::SE3Base<SE3<S>> {
   /// The identity.
   SE3() : SE3(Base::identity()) {}
   /// From a translation and a quaternion (normalized).
-  SE3(const Translation& p, const Quaternion& q) { coeffs_ << p, q.coeffs().normalized(); }
+  SE3(const Translation& p, const Quaternion& q) { set(p, q.coeffs().normalized()); }
   /// From a translation and a rotation matrix (the quaternion is normalized).
-  SE3(const Translation& p, const Rotation& R) { coeffs_ << p, Quaternion(R).coeffs().normalized(); }
+  SE3(const Translation& p, const Rotation& R) { set(p, Quaternion(R).coeffs().normalized()); }
   /// From a translation and a rotation.
-  SE3(const Translation& p, const SO3<Scalar>& R) { coeffs_ << p, R.coeffs(); }
+  SE3(const Translation& p, const SO3<Scalar>& R) { set(p, R.coeffs()); }
   /// From (x y z, qx qy qz qw); the quaternion is normalized.
   explicit SE3(const Coeffs& c) : coeffs_(c) { coeffs_.template tail<4>().normalize(); }
   SE3(const Coeffs& c, detail::Unchecked) : coeffs_(c) {}
@@ -219,6 +232,10 @@ class SE3 : public detail::SE3Base<SE3<S>> {
   Scalar* data() { return coeffs_.data(); }
 
  private:
+  void set(const Translation& p, const Eigen::Matrix<Scalar, 4, 1>& q) {
+    coeffs_.template head<3>() = p;
+    coeffs_.template tail<4>() = q;
+  }
   Coeffs coeffs_;
 };
 

@@ -138,6 +138,14 @@ inline Eigen::Matrix<typename Derived::Scalar, 3, 3> skew(const Eigen::MatrixBas
   return m;
 }
 
+/// a × b, written out: Eigen's vectorized cross product for 3-float vectors loads 4-float packets
+/// from 3-float storage (g++ 12 flags it with -Warray-bounds), and this is as fast for 3 scalars.
+template <class A, class B>
+inline Eigen::Matrix<typename A::Scalar, 3, 1> cross(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  return Eigen::Matrix<typename A::Scalar, 3, 1>(a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                                                 a[0] * b[1] - a[1] * b[0]);
+}
+
 /// One Newton step towards unit norm, q ← q (3 − |q|²)/2: no sqrt, keeps products of unit
 /// quaternions (or complex numbers) on the manifold to first order, leaves jets' tangent parts alone.
 template <class Derived>

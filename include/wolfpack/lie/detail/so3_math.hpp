@@ -81,15 +81,15 @@ inline Mat3<S> rjacInv(const Vec3<S>& theta, const Angle<S>& ang) {
 /// Jl(θ) x = x + b θ×x + c θ×(θ×x)   (the SE(3) "V" matrix applied to a vector)
 template <class S>
 inline Vec3<S> ljacTimes(const Vec3<S>& theta, const Angle<S>& ang, const Vec3<S>& x) {
-  const Vec3<S> tx = theta.cross(x);
-  return x + ang.b() * tx + ang.c() * theta.cross(tx);
+  const Vec3<S> tx = cross(theta, x);
+  return x + ang.b() * tx + ang.c() * cross(theta, tx);
 }
 
 /// Jl⁻¹(θ) x = x − ½ θ×x + d θ×(θ×x)
 template <class S>
 inline Vec3<S> ljacInvTimes(const Vec3<S>& theta, const Angle<S>& ang, const Vec3<S>& x) {
-  const Vec3<S> tx = theta.cross(x);
-  return x - S(0.5) * tx + ang.d() * theta.cross(tx);
+  const Vec3<S> tx = cross(theta, x);
+  return x - S(0.5) * tx + ang.d() * cross(theta, tx);
 }
 
 /// Q(ρ, θ) = ½P + c (ΘP + PΘ + ΘPΘ) − e (ΘΘP + PΘΘ − 3ΘPΘ) − ½(e − 3f)(ΘPΘΘ + ΘΘPΘ),  P = [ρ]×.
