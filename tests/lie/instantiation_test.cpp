@@ -68,7 +68,7 @@ static_assert(std::is_same_v<decltype(BundleD().cast<float>()), lie::Bundle<lie:
 static_assert(std::is_same_v<lie::Map<const lie::SO3d>::Group, lie::SO3d>);
 static_assert(sizeof(lie::SE3d) == 7 * sizeof(double), "a value is its coefficients, nothing more");
 
-TEST_CASE("operator<< prints every group in its natural parameters", "[lie][io]") {
+TEST_CASE("lie: operator<< prints every group in its natural parameters", "[lie][io]") {
   std::ostringstream os;
   os << lie::SO2d(0.5) << " | " << lie::SE2d(1, 2, 0.5) << " | " << lie::SO3d() << " | "
      << lie::SE3d(Eigen::Vector3d(1, 2, 3), lie::SO3d()) << " | " << lie::R3d(Eigen::Vector3d(4, 5, 6)) << " | "

@@ -18,7 +18,7 @@ template class wolfpack::lie::Rn<ceres::Jet<double, 3>, 3>;
 template class wolfpack::lie::Bundle<lie::Rn<ceres::Jet<double, 4>, 1>, lie::SO3<ceres::Jet<double, 4>>>;
 template class wolfpack::lie::Map<lie::SE3<ceres::Jet<double, 6>>>;
 
-TEMPLATE_LIST_TEST_CASE("exp, log, rjac, rjacInv, ljac, ljacInv Jacobians", "[lie][jacobian]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: exp, log, rjac, rjacInv, ljac, ljacInv Jacobians", "[lie][jacobian]", AllGroups) {
   using G = TestType;
   using Tangent = typename G::Tangent;
   using Jacobian = typename G::Jacobian;
@@ -54,7 +54,7 @@ TEMPLATE_LIST_TEST_CASE("exp, log, rjac, rjacInv, ljac, ljacInv Jacobians", "[li
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("inverse, compose, between Jacobians", "[lie][jacobian]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: inverse, compose, between Jacobians", "[lie][jacobian]", AllGroups) {
   using G = TestType;
   using Jacobian = typename G::Jacobian;
   const auto others = tangentSamples<G>();
@@ -80,7 +80,7 @@ TEMPLATE_LIST_TEST_CASE("inverse, compose, between Jacobians", "[lie][jacobian]"
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("plus, minus Jacobians", "[lie][jacobian]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: plus, minus Jacobians", "[lie][jacobian]", AllGroups) {
   using G = TestType;
   using Jacobian = typename G::Jacobian;
   const auto others = tangentSamples<G>();
@@ -104,7 +104,7 @@ TEMPLATE_LIST_TEST_CASE("plus, minus Jacobians", "[lie][jacobian]", AllGroups) {
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("act Jacobians", "[lie][jacobian]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: act Jacobians", "[lie][jacobian]", AllGroups) {
   using G = TestType;
   if constexpr (kActs<G>) {
     using Point = typename G::Point;
@@ -124,7 +124,7 @@ TEMPLATE_LIST_TEST_CASE("act Jacobians", "[lie][jacobian]", AllGroups) {
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("Jacobians through Map views equal those of values", "[lie][jacobian][map]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: Jacobians through Map views equal those of values", "[lie][jacobian][map]", AllGroups) {
   using G = TestType;
   using Jacobian = typename G::Jacobian;
   const G X = G::exp(randomVector<typename G::Tangent>()), Y = G::exp(randomVector<typename G::Tangent>());
@@ -151,7 +151,7 @@ TEMPLATE_LIST_TEST_CASE("Jacobians through Map views equal those of values", "[l
 // ---------------------------------------------------------------------------------------------
 // The checker itself: it must find wrong Jacobians, and handle vectors, scalars and groups.
 
-TEST_CASE("jacobian checker: vectors and scalars, exact on polynomials", "[lie][jacobian][checker]") {
+TEST_CASE("lie: jacobian checker: vectors and scalars, exact on polynomials", "[lie][jacobian][checker]") {
   const Eigen::Vector2d x(0.3, -1.2);
   const auto f = [](const auto& v) {
     using S = typename std::decay_t<decltype(v)>::Scalar;
@@ -171,7 +171,7 @@ TEST_CASE("jacobian checker: vectors and scalars, exact on polynomials", "[lie][
   CHECK(checkJacobian(Eigen::Matrix2d(2 * Eigen::Matrix2d::Identity()), [](const auto& v) { return v + v; }, x));
 }
 
-TEST_CASE("jacobian checker: finds wrong Jacobians and reports both matrices", "[lie][jacobian][checker]") {
+TEST_CASE("lie: jacobian checker: finds wrong Jacobians and reports both matrices", "[lie][jacobian][checker]") {
   const lie::SO3d R = lie::SO3d::exp(Eigen::Vector3d(0.3, -0.2, 0.9));
   const Eigen::Vector3d p(1, 2, 3);
   Eigen::Matrix3d J_Rp_R;
@@ -196,7 +196,7 @@ TEST_CASE("jacobian checker: finds wrong Jacobians and reports both matrices", "
   CHECK_FALSE(compareJacobians(almost, autodiffJacobian(f, R), 1e-6).ok);
 }
 
-TEST_CASE("jacobian checker: several inputs, one at a time, mixed kinds", "[lie][jacobian][checker]") {
+TEST_CASE("lie: jacobian checker: several inputs, one at a time, mixed kinds", "[lie][jacobian][checker]") {
   // r = (T ⊖ T0) for T = SE3(p, R), inputs of different kinds: a vector and a group.
   const Eigen::Vector3d p(0.5, -1, 2);
   const lie::SO3d R = lie::SO3d::exp(Eigen::Vector3d(-0.4, 0.1, 0.6));

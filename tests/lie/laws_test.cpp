@@ -41,7 +41,7 @@ double dist(const A& a, const B& b) {
 
 }  // namespace
 
-TEMPLATE_LIST_TEST_CASE("group axioms: identity, inverse, associativity", "[lie][laws]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: group axioms: identity, inverse, associativity", "[lie][laws]", AllGroups) {
   using G = TestType;
   const G I = G::identity();
   CHECK(G().coeffs() == I.coeffs());
@@ -62,7 +62,7 @@ TEMPLATE_LIST_TEST_CASE("group axioms: identity, inverse, associativity", "[lie]
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("exp/log round trips: identity, 1e-9, random, near π", "[lie][laws]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: exp/log round trips: identity, 1e-9, random, near π", "[lie][laws]", AllGroups) {
   using G = TestType;
   using Tangent = typename G::Tangent;
   for (int k = 0; k < 20; ++k) {
@@ -81,7 +81,7 @@ TEMPLATE_LIST_TEST_CASE("exp/log round trips: identity, 1e-9, random, near π", 
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("plus and minus are consistent", "[lie][laws]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: plus and minus are consistent", "[lie][laws]", AllGroups) {
   using G = TestType;
   for (int k = 0; k < 20; ++k) {
     const G X = randomElement<G>(), Y = randomElement<G>();
@@ -98,7 +98,7 @@ TEMPLATE_LIST_TEST_CASE("plus and minus are consistent", "[lie][laws]", AllGroup
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("act, compose and exp agree with the matrix form", "[lie][laws]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: act, compose and exp agree with the matrix form", "[lie][laws]", AllGroups) {
   using G = TestType;
   if constexpr (kActs<G> && kHasHat<G>) {
     for (int k = 0; k < 10; ++k) {
@@ -121,7 +121,7 @@ TEMPLATE_LIST_TEST_CASE("act, compose and exp agree with the matrix form", "[lie
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("adjoint: Exp(Ad τ) = X Exp(τ) X⁻¹, and Ad of products", "[lie][laws]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: adjoint: Exp(Ad τ) = X Exp(τ) X⁻¹, and Ad of products", "[lie][laws]", AllGroups) {
   using G = TestType;
   for (int k = 0; k < 20; ++k) {
     const G X = randomElement<G>(), Y = randomElement<G>();
@@ -132,7 +132,7 @@ TEMPLATE_LIST_TEST_CASE("adjoint: Exp(Ad τ) = X Exp(τ) X⁻¹, and Ad of produ
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("Jr, Jl and their inverses", "[lie][laws]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: Jr, Jl and their inverses", "[lie][laws]", AllGroups) {
   using G = TestType;
   using J = typename G::Jacobian;
   const J I = J::Identity();
@@ -148,7 +148,7 @@ TEMPLATE_LIST_TEST_CASE("Jr, Jl and their inverses", "[lie][laws]", AllGroups) {
   CHECK(G::rjacInv(G::Tangent::Zero()) == I);
 }
 
-TEMPLATE_LIST_TEST_CASE("cast to float and back, and float matches double", "[lie][laws]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: cast to float and back, and float matches double", "[lie][laws]", AllGroups) {
   using G = TestType;
   using Gf = GroupLike<G, float>;
   for (const auto& [name, t] : tangentSamples<G>()) {
@@ -169,7 +169,7 @@ TEMPLATE_LIST_TEST_CASE("cast to float and back, and float matches double", "[li
   }
 }
 
-TEST_CASE("SO3 log near and at π", "[lie][so3]") {
+TEST_CASE("lie: SO3 log near and at π", "[lie][so3]") {
   using lie::SO3d;
   const Eigen::Vector3d axis = Eigen::Vector3d(1, -2, 0.5).normalized();
   // Exactly π from a rotation matrix: |log| = π and exp(log) gives the rotation back.
@@ -187,7 +187,7 @@ TEST_CASE("SO3 log near and at π", "[lie][so3]") {
   CHECK(dist(SO3d::exp(t).log(), t) <= 1e-13);
 }
 
-TEST_CASE("SO2 and SE2 log near π", "[lie][se2]") {
+TEST_CASE("lie: SO2 and SE2 log near π", "[lie][se2]") {
   using lie::SE2d;
   using lie::SO2d;
   CHECK(std::abs(SO2d(M_PI - 1e-9).log()[0] - (M_PI - 1e-9)) <= 1e-15);
@@ -196,7 +196,7 @@ TEST_CASE("SO2 and SE2 log near π", "[lie][se2]") {
   CHECK(std::abs(SE2d(1, 2, -M_PI + 1e-6).angle() - (-M_PI + 1e-6)) <= 1e-15);
 }
 
-TEST_CASE("constructors normalize user input; accessors", "[lie][construct]") {
+TEST_CASE("lie: constructors normalize user input; accessors", "[lie][construct]") {
   using namespace lie;
   const Eigen::Quaterniond q = Eigen::Quaterniond(0.9, 0.1, -0.3, 0.2).normalized();
   const Eigen::Quaterniond q_scaled(q.coeffs() * 3.0);  // not unit
@@ -248,7 +248,7 @@ TEST_CASE("constructors normalize user input; accessors", "[lie][construct]") {
   CHECK(TestBundle(cb).isApprox(B, 1e-15));
 }
 
-TEMPLATE_LIST_TEST_CASE("Map views update raw buffers in place", "[lie][map]", AllGroups) {
+TEMPLATE_LIST_TEST_CASE("lie: Map views update raw buffers in place", "[lie][map]", AllGroups) {
   using G = TestType;
   const G X = randomElement<G>();
   const typename G::Tangent t = randomVector<typename G::Tangent>();
@@ -285,7 +285,7 @@ TEMPLATE_LIST_TEST_CASE("Map views update raw buffers in place", "[lie][map]", A
   CHECK(c.coeffs()[0] == 42.0);
 }
 
-TEST_CASE("Bundle element views write into the bundle", "[lie][map][bundle]") {
+TEST_CASE("lie: Bundle element views write into the bundle", "[lie][map][bundle]") {
   using namespace lie;
   TestBundle B;
   B.element<1>() = SO3d::exp(Eigen::Vector3d(0.1, 0.2, 0.3));
