@@ -1,0 +1,262 @@
+// wolfpack/motion/models/imu.hpp — IMU pre-integration (accelerometer + gyroscope, biases as calibration).
+//
+// What: motion::Imu<S>, a motion model (motion_model.hpp) for the generic Preintegrator:
+//   u = (a_m, ω_m) in the sensor frame s;  c = (b_a, b_g), the IMU biases (dynamic: one per keyframe,
+//   linked by a random walk);  v = (a, ω) = R_b_s (u − c) in the body frame b;
+//   δ = (½ a dt², a dt, Exp(ω dt));  Δ = (Δp, Δv, ΔR) as a NavState with tangent (p, v, θ);
+//   Δ ∘ δ = (Δp + Δv dt + ΔR δp,  Δv + ΔR δv,  ΔR δR)          (Forster et al., TRO 2017, eq. 33)
+//   x ⊞ Δ = (p + v T + ½ g T² + R Δp,  v + g T + R Δv,  R ΔR)  over the delta's duration T.
+//
+// Minimal use:
+//   motion::ImuParams<double> p;               // EuRoC's ADIS16448 noise figures by default
+//   motion::Preintegrator<motion::Imu, double> pre(motion::Imu<double>(p));
+//   pre.reset(t0, bias);
+//   auto s = pre.integrate(t, u);              // u = (acc, gyro)
+//
+// Noise: white noise densities σ_a [m/s²/√Hz], σ_g [rad/s/√Hz] (discrete variance σ²/dt per
+// sample); bias random walks σ_ba [m/s³/√Hz], σ_bg [rad/s²/√Hz] (variance σ² T over a delta).
+// The densities are isotropic, so the acceleration noise is invariant to R_b_s and ΔR.
+//
+// WARNING
+//  * Data order is (acc, gyro); EuRoC's files list gyro first.
+//  * Only the mounting rotation R_b_s is compensated. A lever arm between the IMU and the body origin
+//    would add ω×(ω×r) + ω̇×r to the acceleration; mount the body frame at the IMU (as EuRoC does).
+//  * gravity is the vector g in the world frame (default (0, 0, −9.81)), not its magnitude.
+#pragma once
+
+#include <wolfpack/lie/so3.hpp>
+#include <wolfpack/motion/motion_model.hpp>
+#include <wolfpack/motion/pose_types.hpp>
+
+#include <Eigen/Core>
+
+namespace wolfpack::motion {
+
+template <class S>
+struct ImuParams {
+  S acc_noise = S(2.0e-3);      // σ_a  [m/s²/√Hz]
+  S gyro_noise = S(1.6968e-4);  // σ_g  [rad/s/√Hz]
+  S acc_drift = S(3.0e-3);      // σ_ba [m/s³/√Hz]
+  S gyro_drift = S(1.9393e-5);  // σ_bg [rad/s²/√Hz]
+  Eigen::Matrix<S, 3, 1> gravity = Eigen::Matrix<S, 3, 1>(S(0), S(0), S(-9.81));
+  Eigen::Matrix<S, 3, 3> R_b_s = Eigen::Matrix<S, 3, 3>::Identity();
+
+  template <class T>
+  ImuParams<T> cast() const {
+    return {T(acc_noise), T(gyro_noise), T(acc_drift), T(gyro_drift), gravity.template cast<T>(),
+            R_b_s.template cast<T>()};
+  }
+};
+
+template <class S>
+class Imu {
+ public:
+  using Scalar = S;
+  static constexpr int kDataDim = 6;        // (a_m, ω_m)
+  static constexpr int kCalibratedDim = 6;  // (a, ω) in the body frame
+  static constexpr int kCalibDim = 6;       // (b_a, b_g)
+  static constexpr int kDeltaDim = 9;       // (Δp, Δv, Δθ)
+  static constexpr int kStateDim = 9;       // (p, v, θ)
+  static constexpr bool kDynamicCalib = true;
+
+  using Vec3 = Eigen::Matrix<S, 3, 1>;
+  using Mat3 = Eigen::Matrix<S, 3, 3>;
+  using Data = Eigen::Matrix<S, 6, 1>;
+  using Calibrated = Eigen::Matrix<S, 6, 1>;
+  using Calib = Eigen::Matrix<S, 6, 1>;
+  using Delta = NavState<S>;
+  using State = NavState<S>;
+  using T_ = ModelTypes<Imu>;
+
+  explicit Imu(const ImuParams<S>& params = {})
+      : params_(params), mounted_(!params.R_b_s.isIdentity(S(0))) {}
+
+  const ImuParams<S>& params() const { return params_; }
+
+  /// A rate holds over any part of its interval.
+  Data fraction(const Data& u, S) const { return u; }
+
+  /// f: v = R_b_s (u − c);  J_v_u = diag(R_b_s, R_b_s),  J_v_c = −J_v_u.
+  Calibrated calibrate(const Data& u, const Calib& c, typename T_::J_v_u* J_v_u = nullptr,
+                       typename T_::J_v_c* J_v_c = nullptr) const {
+    Calibrated v;
+    v.template head<3>() = params_.R_b_s * (u.template head<3>() - c.template head<3>());
+    v.template tail<3>() = params_.R_b_s * (u.template tail<3>() - c.template tail<3>());
+    if (J_v_u || J_v_c) {
+      typename T_::J_v_u J = T_::J_v_u::Zero();
+      J.template topLeftCorner<3, 3>() = params_.R_b_s;
+      J.template bottomRightCorner<3, 3>() = params_.R_b_s;
+      if (J_v_u) *J_v_u = J;
+      if (J_v_c) *J_v_c = -J;
+    }
+    return v;
+  }
+
+  /// g: δ = (½ a dt², a dt, Exp(ω dt));  J_δ_v = [½dt² I, 0; dt I, 0; 0, Jr(ω dt) dt].
+  Delta delta(const Calibrated& v, S dt, typename T_::J_delta_v* J_delta_v = nullptr) const {
+    const Vec3 a = v.template head<3>();
+    Mat3 Jr;
+    Delta d(S(0.5) * dt * dt * a, dt * a, lie::SO3<S>::exp(v.template tail<3>() * dt, J_delta_v ? &Jr : nullptr));
+    if (J_delta_v) {
+      J_delta_v->setZero();
+      J_delta_v->template block<3, 3>(0, 0).diagonal().setConstant(S(0.5) * dt * dt);
+      J_delta_v->template block<3, 3>(3, 0).diagonal().setConstant(dt);
+      J_delta_v->template block<3, 3>(6, 3) = Jr * dt;
+    }
+    return d;
+  }
+
+  /// ∘: (Δp + Δv dt + ΔR δp, Δv + ΔR δv, ΔR δR), dt the duration of δ;
+  /// J_Δ'_Δ = [I, dt I, −ΔR[δp]×; 0, I, −ΔR[δv]×; 0, 0, δRᵀ],  J_Δ'_δ = diag(ΔR, ΔR, I).
+  Delta compose(const Delta& D, const Delta& d, S dt, typename T_::J_delta_delta* J_D = nullptr,
+                typename T_::J_delta_delta* J_d = nullptr) const {
+    return composeWithGravity(D, d, dt, Vec3::Zero(), J_D, J_d);
+  }
+
+  /// Q_u = diag(σ_a²/dt I, σ_g²/dt I): white noise densities integrated over one sample.
+  typename T_::DataCov dataCovariance(const Data&, S dt) const {
+    typename T_::DataCov Q = T_::DataCov::Zero();
+    Q.diagonal() << Vec3::Constant(params_.acc_noise * params_.acc_noise / dt),
+        Vec3::Constant(params_.gyro_noise * params_.gyro_noise / dt);
+    return Q;
+  }
+
+  /// Random walk of the biases over T: diag(σ_ba² T I, σ_bg² T I).
+  typename T_::CalibCov calibDriftCovariance(S T) const {
+    typename T_::CalibCov Q = T_::CalibCov::Zero();
+    Q.diagonal() << Vec3::Constant(params_.acc_drift * params_.acc_drift * T),
+        Vec3::Constant(params_.gyro_drift * params_.gyro_drift * T);
+    return Q;
+  }
+
+  /// ⊞: x ∘ Δ plus gravity over T;  Jacobians as compose()'s (gravity is constant).
+  State plus(const State& x, const Delta& D, S T, typename T_::J_state_state* J_x = nullptr,
+             typename T_::J_state_delta* J_D = nullptr) const {
+    return composeWithGravity(x, D, T, params_.gravity, J_x, J_D);
+  }
+
+  /// ⊟: the delta that takes x_i to x_j over T:
+  ///   (R_iᵀ(p_j − p_i − v_i T − ½gT²),  R_iᵀ(v_j − v_i − gT),  R_iᵀ R_j).
+  Delta between(const State& x_i, const State& x_j, S T, typename T_::J_delta_state* J_i = nullptr,
+                typename T_::J_delta_state* J_j = nullptr) const {
+    const Mat3 Rt = x_i.R.rotation().transpose();
+    const Vec3 g = params_.gravity;
+    Delta D(Rt * (x_j.p() - x_i.p() - x_i.v() * T - S(0.5) * T * T * g), Rt * (x_j.v() - x_i.v() - g * T),
+            x_i.R.between(x_j.R));
+    if (J_i) {
+      J_i->setZero();
+      J_i->template block<3, 3>(0, 0) = -Rt;
+      J_i->template block<3, 3>(0, 3) = -T * Rt;
+      J_i->template block<3, 3>(0, 6) = lie::detail::skew(D.p());
+      J_i->template block<3, 3>(3, 3) = -Rt;
+      J_i->template block<3, 3>(3, 6) = lie::detail::skew(D.v());
+      J_i->template block<3, 3>(6, 6) = -D.R.rotation().transpose();
+    }
+    if (J_j) {
+      J_j->setZero();
+      J_j->template block<3, 3>(0, 0) = Rt;
+      J_j->template block<3, 3>(3, 3) = Rt;
+      J_j->template block<3, 3>(6, 6).setIdentity();
+    }
+    return D;
+  }
+
+  /// The fused per-sample update: the same result as the generic pipeline (referenceStep), written
+  /// per 3×3 block. With K = −ΔR[a]×, J_Δ_Δ = [I, dt I, ½dt² K; 0, I, dt K; 0, 0, δRᵀ], and with
+  /// isotropic noise B Q_u Bᵀ = [¼dt³σ_a² I, ½dt²σ_a² I, 0; ·, dt σ_a² I, 0; ·, ·, dt σ_g² Jr Jrᵀ].
+  /// Only the upper block triangle of Q is computed, then mirrored. The rotation rows of J_Δ_c never
+  /// depend on b_a (that block stays zero), so its products are skipped.
+  void step(Delta& D, typename T_::DeltaCov* Q, typename T_::CalibJac* J, const Data& u, const Calib& c,
+            S dt) const {
+    const Vec3 a = mounted_ ? Vec3(params_.R_b_s * (u.template head<3>() - c.template head<3>()))
+                            : Vec3(u.template head<3>() - c.template head<3>());
+    const Vec3 w = mounted_ ? Vec3(params_.R_b_s * (u.template tail<3>() - c.template tail<3>()))
+                            : Vec3(u.template tail<3>() - c.template tail<3>());
+    Mat3 Jr;
+    const lie::SO3<S> dR = lie::SO3<S>::exp(w * dt, (Q || J) ? &Jr : nullptr);
+    const Mat3 R = D.R.rotation();
+    const S h = S(0.5) * dt * dt;
+
+    if (Q || J) {
+      const Mat3 K = -R * lie::detail::skew(a);
+      const Mat3 dRm = dR.rotation();
+      if (Q) covarianceStep(*Q, K, dRm, Jr, dt, h);
+      if (J) calibJacobianStep(*J, K, dRm, R, Jr, dt, h);
+    }
+    D.p() += D.v() * dt + R * (h * a);
+    D.v() += R * (dt * a);
+    D.R = D.R.compose(dR);
+  }
+
+ private:
+  template <class JA, class JB>
+  NavState<S> composeWithGravity(const NavState<S>& A, const NavState<S>& B, S dt, const Vec3& g, JA* J_A,
+                                 JB* J_B) const {
+    const Mat3 R = A.R.rotation();
+    NavState<S> out(A.p() + A.v() * dt + S(0.5) * dt * dt * g + R * B.p(), A.v() + g * dt + R * B.v(),
+                    A.R.compose(B.R));
+    if (J_A) {
+      J_A->setIdentity();
+      J_A->template block<3, 3>(0, 3).diagonal().setConstant(dt);
+      J_A->template block<3, 3>(0, 6) = -R * lie::detail::skew(B.p());
+      J_A->template block<3, 3>(3, 6) = -R * lie::detail::skew(B.v());
+      J_A->template block<3, 3>(6, 6) = B.R.rotation().transpose();
+    }
+    if (J_B) {
+      J_B->setZero();
+      J_B->template block<3, 3>(0, 0) = R;
+      J_B->template block<3, 3>(3, 3) = R;
+      J_B->template block<3, 3>(6, 6).setIdentity();
+    }
+    return out;
+  }
+
+  void covarianceStep(typename T_::DeltaCov& Q, const Mat3& K, const Mat3& dRm, const Mat3& Jr, S dt, S h) const {
+    // Blocks of Q (upper triangle is read; Q is symmetric).
+    const Mat3 Qpp = Q.template block<3, 3>(0, 0), Qpv = Q.template block<3, 3>(0, 3),
+               Qpt = Q.template block<3, 3>(0, 6), Qvv = Q.template block<3, 3>(3, 3),
+               Qvt = Q.template block<3, 3>(3, 6), Qtt = Q.template block<3, 3>(6, 6);
+    // M = J_Δ_Δ Q, rows p and v, and the θθ block.
+    const Mat3 KQtp = K * Qpt.transpose(), KQtv = K * Qvt.transpose(), KQtt = K * Qtt;
+    const Mat3 Mpp = Qpp + dt * Qpv.transpose() + h * KQtp;
+    const Mat3 Mpv = Qpv + dt * Qvv + h * KQtv;
+    const Mat3 Mpt = Qpt + dt * Qvt + h * KQtt;
+    const Mat3 Mvv = Qvv + dt * KQtv;
+    const Mat3 Mvt = Qvt + dt * KQtt;
+    const Mat3 MptKt = Mpt * K.transpose(), MvtKt = Mvt * K.transpose();
+    // Q ← M J_Δ_Δᵀ + B Q_u Bᵀ.
+    const S va = params_.acc_noise * params_.acc_noise, vg = params_.gyro_noise * params_.gyro_noise;
+    Mat3 Q_pp = Mpp + dt * Mpv + h * MptKt;
+    Mat3 Q_pv = Mpv + dt * MptKt;
+    Mat3 Q_vv = Mvv + dt * MvtKt;
+    Q_pp.diagonal().array() += S(0.5) * h * dt * va;
+    Q_pv.diagonal().array() += h * va;
+    Q_vv.diagonal().array() += dt * va;
+    Q.template block<3, 3>(0, 0) = Q_pp;
+    Q.template block<3, 3>(0, 3) = Q_pv;
+    Q.template block<3, 3>(0, 6) = Mpt * dRm;
+    Q.template block<3, 3>(3, 3) = Q_vv;
+    Q.template block<3, 3>(3, 6) = Mvt * dRm;
+    Q.template block<3, 3>(6, 6) = dRm.transpose() * Qtt * dRm + (dt * vg) * (Jr * Jr.transpose());
+    Q.template block<3, 3>(3, 0) = Q_pv.transpose();
+    Q.template block<3, 6>(6, 0) = Q.template block<6, 3>(0, 6).transpose();
+  }
+
+  void calibJacobianStep(typename T_::CalibJac& J, const Mat3& K, const Mat3& dRm, const Mat3& R, const Mat3& Jr,
+                         S dt, S h) const {
+    // J rows (p, v, θ) × cols (b_a, b_g); J_θ,b_a ≡ 0.
+    const Mat3 KJtg = K * J.template block<3, 3>(6, 3);
+    const Mat3 RRbs = mounted_ ? Mat3(R * params_.R_b_s) : R;
+    const Mat3 JrRbs = mounted_ ? Mat3(Jr * params_.R_b_s) : Jr;
+    J.template block<3, 3>(0, 0) += dt * J.template block<3, 3>(3, 0) - h * RRbs;
+    J.template block<3, 3>(0, 3) += dt * J.template block<3, 3>(3, 3) + h * KJtg;
+    J.template block<3, 3>(3, 0) -= dt * RRbs;
+    J.template block<3, 3>(3, 3) += dt * KJtg;
+    J.template block<3, 3>(6, 3) = dRm.transpose() * J.template block<3, 3>(6, 3) - dt * JrRbs;
+  }
+
+  ImuParams<S> params_;
+  bool mounted_;  // R_b_s ≠ I
+};
+
+}  // namespace wolfpack::motion

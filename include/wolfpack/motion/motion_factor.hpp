@@ -1,0 +1,150 @@
+// wolfpack/motion/motion_factor.hpp — the generic motion factor of the paper, for any motion model.
+//
+// What: MotionFactor<Model> turns one pre-integrated buffer (PreintegratedMotion) into the residual
+//   r(x_i, x_j, c) = Q_Δ^{-T/2} ( Δ(c) ⊖ (x_j ⊟ x_i) ),   Δ(c) = Δ̄ ⊕ J_Δ_c (c − c̄)
+// with analytic Jacobians with respect to every block: the states at both ends (tangent order of the
+// model's State) and the calibration. When the model's calibration is dynamic (IMU biases: one block
+// per keyframe), the residual also holds the random-walk part W_c (c_j − c_i), W_c = Q_c(T)^{-T/2}.
+//   Residual layout: [ delta error (kDeltaDim) ; calibration drift (kCalibDim, dynamic only) ].
+//
+// Minimal use:
+//   motion::MotionFactor<motion::Imu<double>> f(pre.model(), pre.result());
+//   auto r = f.residual(x_i, x_j, b_i, b_j, &J_r_xi, &J_r_xj, &J_r_bi, &J_r_bj);
+//
+// Invariants: W = L⁻¹ with Q_Δ = L Lᵀ (lower triangular), so Wᵀ W = Q_Δ⁻¹. valid() is false when Q_Δ
+// (or Q_c) is not positive definite — such a factor must not reach a solver.
+//
+// WARNING
+//  * Jacobians are tangent Jacobians (decoupled right perturbations, pose_types.hpp). A solver that
+//    parametrizes a quaternion by its 4 coefficients needs the ambient conversion (solver/ceres/).
+//  * For static calibration (kDynamicCalib false) c_j is ignored and J_r_cj is zero.
+#pragma once
+
+#include <wolfpack/motion/motion_model.hpp>
+#include <wolfpack/motion/preintegrator.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+namespace wolfpack::motion {
+
+namespace detail {
+struct NoSqrtInfo {};  // tag: construct without computing the square-root informations (cast())
+}  // namespace detail
+
+template <class Model>
+class MotionFactor {
+ public:
+  using S = typename Model::Scalar;
+  using T_ = ModelTypes<Model>;
+  static constexpr int kDeltaDim = Model::kDeltaDim;
+  static constexpr int kStateDim = Model::kStateDim;
+  static constexpr int kCalibDim = Model::kCalibDim;
+  static constexpr bool kDrift = Model::kDynamicCalib;
+  static constexpr int kResidualDim = kDeltaDim + (kDrift ? kCalibDim : 0);
+  using State = typename Model::State;
+  using Calib = typename Model::Calib;
+  using Residual = Eigen::Matrix<S, kResidualDim, 1>;
+  using J_res_state = Eigen::Matrix<S, kResidualDim, kStateDim>;
+  using J_res_calib = Eigen::Matrix<S, kResidualDim, kCalibDim>;
+  using SqrtInfo = Eigen::Matrix<S, kDeltaDim, kDeltaDim>;
+  using CalibSqrtInfo = Eigen::Matrix<S, kCalibDim, kCalibDim>;
+
+  MotionFactor(const Model& model, const PreintegratedMotion<Model>& motion) : model_(model), motion_(motion) {
+    valid_ = sqrtInformation(motion.covariance, W_);
+    if constexpr (kDrift) valid_ = sqrtInformation(model.calibDriftCovariance(motion.duration()), W_c_) && valid_;
+  }
+
+  /// The same factor on another scalar (e.g. ceres::Jet): the square-root informations are cast, not
+  /// recomputed.
+  template <class OtherModel>
+  MotionFactor<OtherModel> cast(const OtherModel& model) const {
+    using T = typename OtherModel::Scalar;
+    MotionFactor<OtherModel> f(model, motion_.template cast<OtherModel>(), detail::NoSqrtInfo{});
+    f.W_ = W_.template cast<T>();
+    f.W_c_ = W_c_.template cast<T>();
+    f.valid_ = valid_;
+    return f;
+  }
+
+  bool valid() const { return valid_; }
+  const PreintegratedMotion<Model>& motion() const { return motion_; }
+  const SqrtInfo& sqrtInfo() const { return W_; }
+
+  Residual residual(const State& x_i, const State& x_j, const Calib& c_i, const Calib& c_j,
+                    J_res_state* J_r_xi = nullptr, J_res_state* J_r_xj = nullptr, J_res_calib* J_r_ci = nullptr,
+                    J_res_calib* J_r_cj = nullptr) const {
+    typename T_::J_delta_state J_e_xi, J_e_xj;  // expected delta w.r.t. the states
+    typename T_::J_delta_delta J_c_tau, J_err_c, J_err_e;
+    const bool jac = J_r_xi || J_r_xj || J_r_ci;
+    const auto expected = model_.between(x_i, x_j, motion_.duration(), J_r_xi ? &J_e_xi : nullptr,
+                                         J_r_xj ? &J_e_xj : nullptr);
+    const auto corrected = motion_.delta.plus(motion_.J_delta_calib * (c_i - motion_.calib), nullptr,
+                                              J_r_ci ? &J_c_tau : nullptr);
+    const Eigen::Matrix<S, kDeltaDim, 1> err =
+        corrected.minus(expected, J_r_ci ? &J_err_c : nullptr, jac ? &J_err_e : nullptr);
+
+    const auto W = W_.template triangularView<Eigen::Lower>();
+    Residual r;
+    r.template head<kDeltaDim>() = W * err;
+    if (J_r_xi) {
+      J_r_xi->template topRows<kDeltaDim>() = W * (J_err_e * J_e_xi);
+      if constexpr (kDrift) J_r_xi->template bottomRows<kCalibDim>().setZero();
+    }
+    if (J_r_xj) {
+      J_r_xj->template topRows<kDeltaDim>() = W * (J_err_e * J_e_xj);
+      if constexpr (kDrift) J_r_xj->template bottomRows<kCalibDim>().setZero();
+    }
+    if (J_r_ci) J_r_ci->template topRows<kDeltaDim>() = W * (J_err_c * J_c_tau * motion_.J_delta_calib);
+    if constexpr (kDrift) {
+      const auto Wc = W_c_.template triangularView<Eigen::Lower>();
+      r.template tail<kCalibDim>() = Wc * (c_j - c_i);
+      if (J_r_ci) J_r_ci->template bottomRows<kCalibDim>() = -W_c_;
+      if (J_r_cj) {
+        J_r_cj->template topRows<kDeltaDim>().setZero();
+        J_r_cj->template bottomRows<kCalibDim>() = W_c_;
+      }
+    } else if (J_r_cj) {
+      J_r_cj->setZero();
+    }
+    return r;
+  }
+
+  /// The static-calibration form: r(x_i, x_j, c).
+  Residual residual(const State& x_i, const State& x_j, const Calib& c, J_res_state* J_r_xi = nullptr,
+                    J_res_state* J_r_xj = nullptr, J_res_calib* J_r_c = nullptr) const
+    requires(!kDrift)
+  {
+    return residual(x_i, x_j, c, c, J_r_xi, J_r_xj, J_r_c, nullptr);
+  }
+
+ private:
+  template <class>
+  friend class MotionFactor;
+  MotionFactor(const Model& model, const PreintegratedMotion<Model>& motion, detail::NoSqrtInfo)
+      : model_(model), motion_(motion) {}
+
+  /// W = L⁻¹ (lower triangular) with Q = L Lᵀ; false if Q is not positive definite.
+  template <int N>
+  static bool sqrtInformation(const Eigen::Matrix<S, N, N>& Q, Eigen::Matrix<S, N, N>& W) {
+    if constexpr (N == 0) {
+      return true;
+    } else {
+      const Eigen::LLT<Eigen::Matrix<S, N, N>> llt(Q);
+      if (llt.info() != Eigen::Success) {
+        W.setZero();
+        return false;
+      }
+      W = llt.matrixL().solve(Eigen::Matrix<S, N, N>::Identity());
+      return W.allFinite();
+    }
+  }
+
+  Model model_;
+  PreintegratedMotion<Model> motion_;
+  SqrtInfo W_ = SqrtInfo::Zero();
+  CalibSqrtInfo W_c_ = CalibSqrtInfo::Zero();
+  bool valid_ = false;
+};
+
+}  // namespace wolfpack::motion

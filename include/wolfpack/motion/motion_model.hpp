@@ -1,0 +1,67 @@
+// wolfpack/motion/motion_model.hpp — what a motion model must provide to the generic pre-integrator.
+//
+// The paper's pipeline (Sec. IV-C1), per sample u with calibration guess c̄ and time step dt:
+//   v = f(u, c̄)          calibrate()   J_v_u, J_v_c
+//   δ = g(v, dt)         delta()       J_δ_v
+//   Δ̄ ← Δ̄ ∘ δ            compose()     J_Δ_Δ, J_Δ_δ      (dt: the duration of δ)
+//   Q_Δ ← J_Δ_Δ Q_Δ J_Δ_Δᵀ + (J_Δ_δ J_δ_v J_v_u) Q_u (…)ᵀ       — done by the pre-integrator
+//   J_Δ_c ← J_Δ_Δ J_Δ_c + J_Δ_δ J_δ_v J_v_c                    — done by the pre-integrator
+// and, to use the delta: x_j = x_i ⊞ Δ (plus()) and the expected delta x_j ⊟ x_i (between()).
+//
+// A model M<S> is a small class template on the scalar with:
+//   kDataDim, kCalibratedDim, kCalibDim, kDeltaDim (tangent of Δ), kStateDim (tangent of x),
+//   kDynamicCalib (true: c drifts as a random walk between keyframes, e.g. IMU biases),
+//   Data, Calibrated, Calib (Eigen vectors), Delta and State (manifolds with plus/minus/identity),
+//   calibrate, delta, compose, dataCovariance(u, dt), plus, between,
+//   fraction(u, α): the part of sample u that falls in the fraction α of its interval, used to split a
+//     buffer inside a sample interval (a rate returns u; an increment its constant-twist share),
+//   calibDriftCovariance(T) when kDynamicCalib.
+// Optionally `step(Δ̄, Q*, J*, u, c̄, dt)`, a fused update that exploits the model's sparsity; the
+// pre-integrator uses it when present, and tests compare it with the generic referenceStep().
+//
+// WARNING
+//  * Jacobians are with respect to the decoupled right tangents of pose_types.hpp.
+//  * Every function must be written for any scalar S (double, float, ceres::Jet) and never allocate.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <concepts>
+
+namespace wolfpack::motion {
+
+template <class M>
+concept MotionModel = requires(const M& m, const typename M::Data& u, const typename M::Calib& c,
+                               const typename M::Calibrated& v, const typename M::Delta& d,
+                               const typename M::State& x, typename M::Scalar dt) {
+  typename M::Scalar;
+  requires M::kDataDim > 0 && M::kCalibDim >= 0 && M::kDeltaDim > 0 && M::kStateDim > 0;
+  { M::kDynamicCalib } -> std::convertible_to<bool>;
+  { m.calibrate(u, c) } -> std::same_as<typename M::Calibrated>;
+  { m.delta(v, dt) } -> std::same_as<typename M::Delta>;
+  { m.compose(d, d, dt) } -> std::same_as<typename M::Delta>;
+  { m.dataCovariance(u, dt) } -> std::same_as<Eigen::Matrix<typename M::Scalar, M::kDataDim, M::kDataDim>>;
+  { m.plus(x, d, dt) } -> std::same_as<typename M::State>;
+  { m.between(x, x, dt) } -> std::same_as<typename M::Delta>;
+  { m.fraction(u, dt) } -> std::same_as<typename M::Data>;
+  { M::Delta::identity() } -> std::same_as<typename M::Delta>;
+};
+
+/// The fixed-size matrices every model and the pre-integrator share, named once.
+template <class M>
+struct ModelTypes {
+  using S = typename M::Scalar;
+  using DeltaCov = Eigen::Matrix<S, M::kDeltaDim, M::kDeltaDim>;
+  using CalibJac = Eigen::Matrix<S, M::kDeltaDim, M::kCalibDim>;
+  using DataCov = Eigen::Matrix<S, M::kDataDim, M::kDataDim>;
+  using CalibCov = Eigen::Matrix<S, M::kCalibDim, M::kCalibDim>;
+  using J_v_u = Eigen::Matrix<S, M::kCalibratedDim, M::kDataDim>;
+  using J_v_c = Eigen::Matrix<S, M::kCalibratedDim, M::kCalibDim>;
+  using J_delta_v = Eigen::Matrix<S, M::kDeltaDim, M::kCalibratedDim>;
+  using J_delta_delta = Eigen::Matrix<S, M::kDeltaDim, M::kDeltaDim>;
+  using J_state_state = Eigen::Matrix<S, M::kStateDim, M::kStateDim>;
+  using J_state_delta = Eigen::Matrix<S, M::kStateDim, M::kDeltaDim>;
+  using J_delta_state = Eigen::Matrix<S, M::kDeltaDim, M::kStateDim>;
+};
+
+}  // namespace wolfpack::motion

@@ -1,0 +1,323 @@
+// wolfpack/motion/preintegrator.hpp — the generic motion pre-integrator of the paper (Sec. IV-C1).
+//
+// What: Preintegrator<Model, S, Capacity> integrates a stream of motion samples from an origin time
+// (a keyframe) into the pre-integrated delta Δ̄, its covariance Q_Δ and its Jacobian J_Δ_c with respect
+// to the calibration c, following the pipeline of motion_model.hpp. It keeps a fixed-capacity buffer
+// of (stamp, sample, Δ̄ so far), so that it can
+//   * answer the state at any buffered time, x_t = x_i ⊞ Δ̄_it (state()),
+//   * split at a time t_s — a keyframe made by another processor — into [origin, t_s] and [t_s, last],
+//     both halves re-integrated with the calibration the buffer was integrated with (split()),
+//   * re-integrate when the calibration guess c̄ moves by more than a threshold (updateCalibration()).
+// The result of a buffer (PreintegratedMotion) is what the motion factor consumes; two consecutive
+// results compose with join().
+//
+// Minimal use:
+//   motion::Preintegrator<motion::Imu, double> pre(motion::Imu<double>(params));
+//   pre.reset(t_keyframe, bias);
+//   for (auto& [t, u] : samples)
+//     if (auto s = pre.integrate(t, u); s != motion::Status::kOk) handle(s);
+//   auto x_now = pre.state(x_keyframe, pre.last());
+//   motion::PreintegratedMotion<motion::Imu<double>> m = pre.result();
+//
+// Sample convention (as WOLF): the sample u_k stamped t_k is applied over (t_{k−1}, t_k] — the first
+// one over (origin, t_0]. A split inside a sample interval divides that interval in two at t_s, and
+// the model shares the sample between the two parts (Model::fraction): a rate (IMU, twist) holds over
+// both, an increment (odometry, wheel angles) is divided as a constant twist would divide it.
+//
+// Invariants: no heap allocation after construction, no exceptions; a refused call (a Status other
+// than kOk) changes nothing. Track::kDelta integrates Δ̄ only (no covariance, no J_Δ_c).
+//
+// WARNING
+//  * state() uses Δ̄ (the delta at c̄); correctedDelta(c) applies the first-order calibration
+//    correction to the latest delta only, since J_Δ_c is not buffered per sample.
+//  * Capacity is a compile-time size; integrate() answers kBufferFull when it is reached.
+#pragma once
+
+#include <wolfpack/motion/motion_model.hpp>
+#include <wolfpack/motion/status.hpp>
+#include <wolfpack/state/time_stamp.hpp>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstddef>
+
+namespace wolfpack::motion {
+
+/// What to integrate besides the delta.
+enum class Track { kAll, kDelta };
+
+template <class Model>
+struct PreintegratorParams {
+  Duration max_gap = Duration::fromSeconds(1.0);  // a longer time step is refused (kGap)
+};
+
+/// The result of one buffer: what a motion factor needs.
+template <class Model>
+struct PreintegratedMotion {
+  using T_ = ModelTypes<Model>;
+  using S = typename Model::Scalar;
+  typename Model::Delta delta = Model::Delta::identity();            // Δ̄
+  typename T_::DeltaCov covariance = T_::DeltaCov::Zero();           // Q_Δ
+  typename T_::CalibJac J_delta_calib = T_::CalibJac::Zero();         // J_Δ_c
+  typename Model::Calib calib = Model::Calib::Zero();                 // c̄
+  TimeStamp t_origin{}, t_end{};
+  S duration() const { return S((t_end - t_origin).seconds()); }
+
+  /// Δ(c) = Δ̄ ⊕ J_Δ_c (c − c̄).
+  typename Model::Delta corrected(const typename Model::Calib& c) const {
+    return delta.plus(J_delta_calib * (c - calib));
+  }
+
+  /// The same motion for the same model on another scalar (e.g. ceres::Jet, for autodiff checks).
+  template <class OtherModel>
+  PreintegratedMotion<OtherModel> cast() const {
+    using T = typename OtherModel::Scalar;
+    PreintegratedMotion<OtherModel> r;
+    r.delta = delta.template cast<T>();
+    r.covariance = covariance.template cast<T>();
+    r.J_delta_calib = J_delta_calib.template cast<T>();
+    r.calib = calib.template cast<T>();
+    r.t_origin = t_origin;
+    r.t_end = t_end;
+    return r;
+  }
+};
+
+/// The paper's pipeline, dense and generic: the reference every fused model step is tested against.
+template <class Model>
+void referenceStep(const Model& m, typename Model::Delta& D, typename ModelTypes<Model>::DeltaCov* Q,
+                   typename ModelTypes<Model>::CalibJac* J, const typename Model::Data& u,
+                   const typename Model::Calib& c, typename Model::Scalar dt) {
+  using T_ = ModelTypes<Model>;
+  typename T_::J_v_u J_v_u;
+  typename T_::J_v_c J_v_c;
+  typename T_::J_delta_v J_d_v;
+  typename T_::J_delta_delta J_D_D, J_D_d;
+  const bool jac = Q || J;
+  const auto v = m.calibrate(u, c, jac ? &J_v_u : nullptr, jac ? &J_v_c : nullptr);
+  const auto d = m.delta(v, dt, jac ? &J_d_v : nullptr);
+  D = m.compose(D, d, dt, jac ? &J_D_D : nullptr, jac ? &J_D_d : nullptr);
+  if (!jac) return;
+  const typename T_::J_delta_v J_D_v = J_D_d * J_d_v;
+  if (Q) {
+    const Eigen::Matrix<typename Model::Scalar, Model::kDeltaDim, Model::kDataDim> B = J_D_v * J_v_u;
+    *Q = J_D_D * *Q * J_D_D.transpose() + B * m.dataCovariance(u, dt) * B.transpose();
+  }
+  if (J) *J = J_D_D * *J + J_D_v * J_v_c;
+}
+
+template <class Model>
+concept HasFusedStep = requires(const Model& m, typename Model::Delta& D, typename ModelTypes<Model>::DeltaCov* Q,
+                                typename ModelTypes<Model>::CalibJac* J, const typename Model::Data& u,
+                                const typename Model::Calib& c, typename Model::Scalar dt) {
+  m.step(D, Q, J, u, c, dt);
+};
+
+/// Δ₁₃ = Δ₁₂ ∘ Δ₂₃ with Q₁₃ = A Q₁₂ Aᵀ + B Q₂₃ Bᵀ and J₁₃ = A J₁₂ + B J₂₃ (A, B the Jacobians of ∘).
+/// Both must have been integrated with the same calibration c̄ and be consecutive; otherwise
+/// kOutOfRange and `out` is untouched.
+template <class Model>
+[[nodiscard]] Status join(const Model& m, const PreintegratedMotion<Model>& a, const PreintegratedMotion<Model>& b,
+                          PreintegratedMotion<Model>& out) {
+  if (a.t_end != b.t_origin || a.calib != b.calib) return Status::kOutOfRange;
+  typename ModelTypes<Model>::J_delta_delta A, B;
+  PreintegratedMotion<Model> r;
+  r.delta = m.compose(a.delta, b.delta, b.duration(), &A, &B);
+  r.covariance = A * a.covariance * A.transpose() + B * b.covariance * B.transpose();
+  r.J_delta_calib = A * a.J_delta_calib + B * b.J_delta_calib;
+  r.calib = a.calib;
+  r.t_origin = a.t_origin;
+  r.t_end = b.t_end;
+  out = r;
+  return Status::kOk;
+}
+
+template <template <class> class ModelT, class S = double, std::size_t Capacity = 1024, Track kTrack = Track::kAll>
+class Preintegrator {
+ public:
+  using Model = ModelT<S>;
+  static_assert(MotionModel<Model>, "wolfpack::motion::Preintegrator<Model, S>: Model<S> is not a motion model; "
+                                    "see the requirements in wolfpack/motion/motion_model.hpp");
+  static_assert(Capacity > 0, "wolfpack::motion::Preintegrator<Model, S, Capacity>: Capacity must be > 0");
+  using T_ = ModelTypes<Model>;
+  using Data = typename Model::Data;
+  using Calib = typename Model::Calib;
+  using Delta = typename Model::Delta;
+  using State = typename Model::State;
+  using DeltaCov = typename T_::DeltaCov;
+  using CalibJac = typename T_::CalibJac;
+  using Params = PreintegratorParams<Model>;
+  static constexpr std::size_t kCapacity = Capacity;
+
+  explicit Preintegrator(const Model& model = Model(), const Params& params = {}) : model_(model), params_(params) {}
+
+  /// Starts a new, empty buffer at `t_origin` (a keyframe) with calibration guess c̄.
+  void reset(TimeStamp t_origin, const Calib& calib = Calib::Zero()) {
+    calib_ = calib;
+    origin_ = t_origin;
+    size_ = 0;
+    started_ = true;
+    clearIntegrals();
+  }
+
+  /// Integrates one sample; refuses (changing nothing) NaN/Inf, stamps not after the last, gaps, overflow.
+  [[nodiscard]] Status integrate(TimeStamp t, const Data& u) {
+    if (!started_) return Status::kNotStarted;
+    if (!u.allFinite()) return Status::kNonFinite;
+    const TimeStamp t_last = last();
+    if (t < t_last) return Status::kOutOfOrder;
+    if (t == t_last) return Status::kDuplicate;
+    if (t - t_last > params_.max_gap) return Status::kGap;
+    if (size_ == Capacity) return Status::kBufferFull;
+    step(S((t - t_last).seconds()), u);
+    buffer_[size_++] = Entry{t, u, delta_};
+    return Status::kOk;
+  }
+
+  // --- the current buffer ---
+  bool started() const { return started_; }
+  TimeStamp origin() const { return origin_; }
+  TimeStamp last() const { return size_ ? buffer_[size_ - 1].t : origin_; }
+  std::size_t size() const { return size_; }
+  S duration() const { return S((last() - origin_).seconds()); }
+  const Delta& delta() const { return delta_; }
+  const DeltaCov& covariance() const { return cov_; }
+  const CalibJac& jacobianCalib() const { return J_calib_; }
+  const Calib& calibration() const { return calib_; }
+  const Model& model() const { return model_; }
+  const Params& params() const { return params_; }
+
+  /// Δ(c) = Δ̄ ⊕ J_Δ_c (c − c̄), for the latest delta.
+  Delta correctedDelta(const Calib& c) const { return delta_.plus(J_calib_ * (c - calib_)); }
+
+  PreintegratedMotion<Model> result() const {
+    PreintegratedMotion<Model> r;
+    r.delta = delta_;
+    r.covariance = cov_;
+    r.J_delta_calib = J_calib_;
+    r.calib = calib_;
+    r.t_origin = origin_;
+    r.t_end = last();
+    return r;
+  }
+
+  /// Δ̄ from the origin to the last sample stamped at or before t (identity before the first sample).
+  [[nodiscard]] Status deltaAt(TimeStamp t, Delta& out, TimeStamp* t_used = nullptr) const {
+    if (!started_) return Status::kNotStarted;
+    if (t < origin_ || t > last()) return Status::kOutOfRange;
+    const std::size_t n = countUpTo(t);
+    out = n ? buffer_[n - 1].delta : Delta::identity();
+    if (t_used) *t_used = n ? buffer_[n - 1].t : origin_;
+    return Status::kOk;
+  }
+
+  /// x_t = x_origin ⊞ Δ̄_origin,t (at the last sample stamped at or before t).
+  [[nodiscard]] Status state(const State& x_origin, TimeStamp t, State& out) const {
+    Delta D;
+    TimeStamp t_used;
+    if (const Status s = deltaAt(t, D, &t_used); s != Status::kOk) return s;
+    out = model_.plus(x_origin, D, S((t_used - origin_).seconds()));
+    return Status::kOk;
+  }
+
+  /// x_last = x_origin ⊞ Δ̄ — the high-rate estimate, one ⊞ per call.
+  State state(const State& x_origin) const { return model_.plus(x_origin, delta_, duration()); }
+
+  /// Splits at t_s ∈ (origin, last]: `first` receives [origin, t_s], *this keeps [t_s, last]; both are
+  /// re-integrated with this buffer's calibration. `first` must be a different object.
+  [[nodiscard]] Status split(TimeStamp t_s, Preintegrator& first) {
+    if (!started_) return Status::kNotStarted;
+    if (&first == this || t_s <= origin_ || t_s > last()) return Status::kOutOfRange;
+    const std::size_t n = countUpTo(t_s);  // samples wholly inside [origin, t_s]
+    const bool cuts_sample = n == 0 || buffer_[n - 1].t != t_s;
+
+    first.model_ = model_;
+    first.params_ = params_;
+    first.reset(origin_, calib_);
+    for (std::size_t k = 0; k < n; ++k) first.append(buffer_[k].t, buffer_[k].u);
+    // The sample that spans t_s is shared between the halves by the model (Model::fraction).
+    Data u_after = Data::Zero();
+    if (cuts_sample) {
+      const TimeStamp t_before = n ? buffer_[n - 1].t : origin_;
+      const S alpha = S((t_s - t_before).seconds() / (buffer_[n].t - t_before).seconds());
+      first.append(t_s, model_.fraction(buffer_[n].u, alpha));
+      u_after = model_.fraction(buffer_[n].u, S(1) - alpha);
+    }
+
+    // Second half, in place: entry k of the new buffer reads entry ≥ k of the old one.
+    const std::size_t old_size = size_;
+    reset(t_s, calib_);
+    for (std::size_t k = n; k < old_size; ++k) append(buffer_[k].t, k == n && cuts_sample ? u_after : buffer_[k].u);
+    return Status::kOk;
+  }
+
+  /// Sets c̄ and re-integrates the whole buffer with it when |c − c̄| > threshold (returns whether it
+  /// did); below the threshold the first-order correction Δ(c) is accurate enough and c̄ stays.
+  bool updateCalibration(const Calib& c, S threshold) {
+    if ((c - calib_).norm() <= threshold) return false;
+    reintegrate(c);
+    return true;
+  }
+
+  /// Re-integrates the whole buffer with calibration c.
+  void reintegrate(const Calib& c) {
+    const std::size_t n = size_;
+    reset(origin_, c);
+    for (std::size_t k = 0; k < n; ++k) append(buffer_[k].t, buffer_[k].u);
+  }
+
+ private:
+  struct Entry {
+    TimeStamp t;
+    Data u;
+    Delta delta;  // Δ̄ from the origin to t
+  };
+
+  void clearIntegrals() {
+    delta_ = Delta::identity();
+    cov_.setZero();
+    J_calib_.setZero();
+  }
+
+  void step(S dt, const Data& u) {
+    DeltaCov* Q = kTrack == Track::kAll ? &cov_ : nullptr;
+    CalibJac* J = kTrack == Track::kAll ? &J_calib_ : nullptr;
+    if constexpr (HasFusedStep<Model>)
+      model_.step(delta_, Q, J, u, calib_, dt);
+    else
+      referenceStep(model_, delta_, Q, J, u, calib_, dt);
+  }
+
+  /// Integrates a sample already known to be valid and in order (re-integration, split).
+  void append(TimeStamp t, const Data& u) {
+    step(S((t - last()).seconds()), u);
+    buffer_[size_++] = Entry{t, u, delta_};
+  }
+
+  /// How many buffered samples are stamped at or before t (binary search).
+  std::size_t countUpTo(TimeStamp t) const {
+    std::size_t lo = 0, hi = size_;
+    while (lo < hi) {
+      const std::size_t mid = (lo + hi) / 2;
+      if (buffer_[mid].t <= t)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    return lo;
+  }
+
+  Model model_;
+  Params params_;
+  Calib calib_ = Calib::Zero();
+  TimeStamp origin_{};
+  bool started_ = false;
+  Delta delta_ = Delta::identity();
+  DeltaCov cov_ = DeltaCov::Zero();
+  CalibJac J_calib_ = CalibJac::Zero();
+  std::array<Entry, Capacity> buffer_{};
+  std::size_t size_ = 0;
+};
+
+}  // namespace wolfpack::motion

@@ -1,0 +1,11 @@
+# motion/: every model Jacobian (numeric + autodiff), the pre-integrator (fused = reference, J_Δ_c,
+# Monte-Carlo covariance, split/join, queries, bad input), the factor, zero allocations, EuRoC.
+set(_motion_sources preintegrator_test.cpp allocation_test.cpp)
+set(_motion_libs "")
+if(TARGET Ceres::ceres)
+  list(APPEND _motion_sources models_test.cpp motion_factor_test.cpp)
+  set(_motion_libs Ceres::ceres)
+else()
+  message(WARNING "Ceres not found: the motion Jacobian autodiff cross-checks are not built")
+endif()
+wolfpack_add_test(motion_tests SOURCES ${_motion_sources} LIBS ${_motion_libs})

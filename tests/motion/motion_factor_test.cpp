@@ -1,0 +1,96 @@
+// The generic motion factor for every model: zero at ground truth, first-order correct off it, and
+// every Jacobian (states at both ends, calibration at both ends) against numeric and autodiff.
+#include "motion/model_fixtures.hpp"
+#include "support/jacobian_check_autodiff.hpp"
+
+#include <wolfpack/motion/motion_factor.hpp>
+#include <wolfpack/motion/preintegrator.hpp>
+
+#include <catch2/catch.hpp>
+
+using namespace wolfpack;
+using namespace wolfpack::test;
+
+namespace {
+
+template <template <class> class M>
+struct Tag {
+  template <class T>
+  using Model = M<T>;
+  using Fx = Fixture<M>;
+};
+
+using AllModels = std::tuple<Tag<motion::Imu>, Tag<motion::Odom2d>, Tag<motion::Odom2dTwist>, Tag<motion::Odom3d>,
+                             Tag<motion::DiffDrive>>;
+
+template <class X>
+using ScalarOfArg = typename std::decay_t<X>::Scalar;
+
+}  // namespace
+
+TEMPLATE_LIST_TEST_CASE("motion factor: zero at ground truth, Jacobians exact", "[motion][factor]", AllModels) {
+  using Fx = typename TestType::Fx;
+  using Model = typename TestType::template Model<double>;
+  using Factor = motion::MotionFactor<Model>;
+  const Model model = Fx::template model<double>();
+  motion::Preintegrator<TestType::template Model, double, 256> pre(model);
+  pre.reset(TimeStamp::fromSeconds(2.0), Fx::calib());
+  Rng rng(17);
+  for (int k = 1; k <= 150; ++k)
+    REQUIRE(pre.integrate(TimeStamp::fromSeconds(2.0 + k * Fx::dt), Fx::data(rng)) == motion::Status::kOk);
+  const Factor factor(model, pre.result());
+  REQUIRE(factor.valid());
+
+  const auto x_i = Model::State::identity().plus(uniform<typename Model::State::Tangent>(rng, -1, 1));
+  const auto c_i = Fx::calib();
+  const auto x_j = pre.state(x_i);  // ground truth: x_j = x_i ⊞ Δ̄, calibration unchanged
+  CHECK(factor.residual(x_i, x_j, c_i, c_i).norm() < 1e-8);
+
+  // Off the truth: a small step τ in x_j moves the residual by J τ, and not by nothing.
+  typename Factor::J_res_state J_xi, J_xj;
+  typename Factor::J_res_calib J_ci, J_cj;
+  const auto tau = uniform<typename Model::State::Tangent>(rng, -1e-4, 1e-4);
+  const auto r_off = factor.residual(x_i, x_j.plus(tau), c_i, c_i);
+  (void)factor.residual(x_i, x_j, c_i, c_i, &J_xi, &J_xj, &J_ci, &J_cj);
+  CHECK(r_off.norm() > 1e-3 * (J_xj * tau).norm());
+  CHECK((r_off - J_xj * tau).norm() < 1e-3 * (J_xj * tau).norm());
+
+  // Jacobians away from the truth, where the error is not zero.
+  const auto x_j_off = x_j.plus(uniform<typename Model::State::Tangent>(rng, -0.05, 0.05));
+  typename Model::Calib c_j = c_i;
+  if constexpr (Model::kCalibDim > 0) c_j += Model::Calib::Constant(0.003);
+  const auto c_i_off = typename Model::Calib(c_i - 0.5 * (c_j - c_i));
+  (void)factor.residual(x_i, x_j_off, c_i_off, c_j, &J_xi, &J_xj, &J_ci, &J_cj);
+
+  // The factor on another scalar, for autodiff: the same motion and model, cast.
+  auto factorOn = [&](auto tag) {
+    using T = typename decltype(tag)::type;
+    return factor.cast(Fx::template model<T>());
+  };
+  checkJacobianAll(J_xi, [&](const auto& x_) {
+    using T = ScalarOfArg<decltype(x_)>;
+    return factorOn(std::type_identity<T>{}).residual(x_, castLike(x_, x_j_off), castLike(x_, c_i_off), castLike(x_, c_j));
+  }, x_i, {1e-5, 1e-6});
+  checkJacobianAll(J_xj, [&](const auto& x_) {
+    using T = ScalarOfArg<decltype(x_)>;
+    return factorOn(std::type_identity<T>{}).residual(castLike(x_, x_i), x_, castLike(x_, c_i_off), castLike(x_, c_j));
+  }, x_j_off, {1e-5, 1e-6});
+  if constexpr (Model::kCalibDim > 0) {
+    checkJacobianAll(J_ci, [&](const auto& c_) {
+      using T = ScalarOfArg<decltype(c_)>;
+      return factorOn(std::type_identity<T>{}).residual(castLike(c_, x_i), castLike(c_, x_j_off), c_, castLike(c_, c_j));
+    }, c_i_off, {1e-5, 1e-6});
+    checkJacobianAll(J_cj, [&](const auto& c_) {
+      using T = ScalarOfArg<decltype(c_)>;
+      return factorOn(std::type_identity<T>{}).residual(castLike(c_, x_i), castLike(c_, x_j_off), castLike(c_, c_i_off), c_);
+    }, c_j, {1e-5, 1e-6});
+  }
+}
+
+TEST_CASE("motion factor refuses a singular covariance", "[motion][factor]") {
+  // An empty buffer has Q_Δ = 0: no information, so the factor is not valid.
+  motion::Preintegrator<motion::Odom2d, double, 8> pre;
+  pre.reset(TimeStamp::fromSeconds(1.0));
+  const motion::MotionFactor<motion::Odom2d<double>> f(pre.model(), pre.result());
+  CHECK_FALSE(f.valid());
+}
