@@ -1,0 +1,239 @@
+// wolfpack/io/euroc.hpp — readers for the EuRoC MAV dataset (Burri et al., IJRR 2016).
+//
+// What: readEurocImu() reads `mav0/imu0/data.csv` (ns, gyro xyz [rad/s], acc xyz [m/s²]);
+// readEurocGroundTruth() the full-state ground truth (ns, p, q wxyz, v, gyro bias, acc bias — the
+// `groundtruth_*_fullstate_*.csv` and `state_groundtruth_estimate0/data.csv` layout, IMU frame);
+// readEurocImuSensor() the noise figures and T_BS of `mav0/imu0/sensor.yaml`. interpolate() gives
+// the ground truth at any time inside it (positions, velocities and biases linearly, rotations by
+// slerp).
+//
+// Minimal use:
+//   auto imu = io::readEurocImu(dir + "/mav0/imu0/data.csv");
+//   auto gt = io::readEurocGroundTruth(dir + "/groundtruth_V1_01_easy_fullstate_20hz.csv");
+//   io::EurocState x = io::interpolate(gt, imu[100].t);
+//
+// Errors: a file that cannot be opened, a malformed line (wrong number of fields, a field that is not
+// a number, NaN/Inf), or stamps that do not increase strictly raise io::ReadError whose message names
+// the file and the line: `[wolfpack.io.parse] data.csv:12: expected 7 comma-separated numbers, got 6`.
+// No line is silently skipped; lines starting with '#' (the header) and empty lines are comments.
+//
+// WARNING
+//  * The IMU file lists the gyroscope first; wolfpack's IMU data is (acc, gyro).
+//  * The full-rate TUM ground truth of EuRoC is the Vicon marker's pose, not the IMU's (see
+//    shared/data/README.md): use the full-state file for frame-exact comparisons.
+#pragma once
+
+#include <wolfpack/state/time_stamp.hpp>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace wolfpack::io {
+
+/// A dataset file could not be read; the message names the file and the line.
+class ReadError : public std::runtime_error {
+ public:
+  ReadError(const std::string& id, const std::string& where, const std::string& what)
+      : std::runtime_error("[" + id + "] " + where + ": " + what) {}
+};
+
+struct EurocImuSample {
+  TimeStamp t;
+  Eigen::Vector3d gyro;  // [rad/s], sensor frame
+  Eigen::Vector3d acc;   // [m/s²], sensor frame
+};
+
+struct EurocState {
+  TimeStamp t;
+  Eigen::Vector3d p;     // IMU position in the world [m]
+  Eigen::Quaterniond q;  // IMU orientation in the world
+  Eigen::Vector3d v;     // IMU velocity in the world [m/s]
+  Eigen::Vector3d b_g;   // gyroscope bias [rad/s]
+  Eigen::Vector3d b_a;   // accelerometer bias [m/s²]
+};
+
+struct EurocImuSensor {
+  Eigen::Matrix4d T_B_S = Eigen::Matrix4d::Identity();
+  double rate_hz = 0;
+  double gyro_noise = 0;  // gyroscope_noise_density [rad/s/√Hz]
+  double gyro_drift = 0;  // gyroscope_random_walk [rad/s²/√Hz]
+  double acc_noise = 0;   // accelerometer_noise_density [m/s²/√Hz]
+  double acc_drift = 0;   // accelerometer_random_walk [m/s³/√Hz]
+};
+
+namespace detail {
+
+inline std::string baseName(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+inline std::ifstream openOrThrow(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ReadError("wolfpack.io.file", path, "cannot open file");
+  return in;
+}
+
+/// Splits a CSV line into exactly N numbers; the first is the integer stamp [ns].
+template <int N>
+void parseCsvLine(std::string_view line, const std::string& where, std::int64_t& stamp, double (&values)[N - 1]) {
+  int field = 0;
+  std::size_t pos = 0;
+  while (pos <= line.size()) {
+    std::size_t end = line.find(',', pos);
+    if (end == std::string_view::npos) end = line.size();
+    std::string_view tok = line.substr(pos, end - pos);
+    while (!tok.empty() && (tok.front() == ' ' || tok.front() == '\t')) tok.remove_prefix(1);
+    while (!tok.empty() && (tok.back() == ' ' || tok.back() == '\t' || tok.back() == '\r')) tok.remove_suffix(1);
+    if (field < N) {
+      bool ok = !tok.empty();
+      if (ok && field == 0) {
+        const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), stamp);
+        ok = r.ec == std::errc() && r.ptr == tok.data() + tok.size();
+      } else if (ok) {
+        const std::string s(tok);  // strtod: from_chars for double is not in every libstdc++ 12 build path
+        char* stop = nullptr;
+        errno = 0;
+        values[field - 1] = std::strtod(s.c_str(), &stop);
+        ok = stop == s.c_str() + s.size() && errno == 0 && std::isfinite(values[field - 1]);
+      }
+      if (!ok)
+        throw ReadError("wolfpack.io.parse", where,
+                        "field " + std::to_string(field + 1) + " is not a " + (field == 0 ? "time stamp in ns" : "finite number") +
+                            ": \"" + std::string(tok) + "\"");
+    }
+    ++field;
+    pos = end + 1;
+  }
+  if (field != N)
+    throw ReadError("wolfpack.io.parse", where,
+                    "expected " + std::to_string(N) + " comma-separated numbers, got " + std::to_string(field));
+}
+
+inline bool isComment(std::string_view line) {
+  const auto first = line.find_first_not_of(" \t\r");
+  return first == std::string_view::npos || line[first] == '#';
+}
+
+/// Reads every data line of a CSV file of N numbers, calling make(stamp, values) for each.
+template <int N, class Row, class Make>
+std::vector<Row> readCsv(const std::string& path, Make make) {
+  std::ifstream in = openOrThrow(path);
+  std::vector<Row> rows;
+  std::string line;
+  const std::string name = baseName(path);
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (isComment(line)) continue;
+    const std::string where = name + ":" + std::to_string(number);
+    std::int64_t stamp = 0;
+    double values[N - 1];
+    parseCsvLine<N>(line, where, stamp, values);
+    const TimeStamp t = TimeStamp::fromNanoseconds(stamp);
+    if (!rows.empty() && t <= rows.back().t)
+      throw ReadError("wolfpack.io.parse", where, "time stamp " + std::to_string(stamp) + " does not increase");
+    rows.push_back(make(t, values));
+  }
+  return rows;
+}
+
+}  // namespace detail
+
+inline std::vector<EurocImuSample> readEurocImu(const std::string& path) {
+  return detail::readCsv<7, EurocImuSample>(path, [](TimeStamp t, const double (&v)[6]) {
+    return EurocImuSample{t, Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Vector3d(v[3], v[4], v[5])};
+  });
+}
+
+inline std::vector<EurocState> readEurocGroundTruth(const std::string& path) {
+  return detail::readCsv<17, EurocState>(path, [](TimeStamp t, const double (&v)[16]) {
+    return EurocState{t,
+                      Eigen::Vector3d(v[0], v[1], v[2]),
+                      Eigen::Quaterniond(v[3], v[4], v[5], v[6]).normalized(),
+                      Eigen::Vector3d(v[7], v[8], v[9]),
+                      Eigen::Vector3d(v[10], v[11], v[12]),
+                      Eigen::Vector3d(v[13], v[14], v[15])};
+  });
+}
+
+/// The ground truth at t (linear in p, v, biases; slerp in q). t must lie inside [front, back].
+inline EurocState interpolate(const std::vector<EurocState>& gt, TimeStamp t) {
+  if (gt.empty() || t < gt.front().t || t > gt.back().t)
+    throw std::out_of_range("wolfpack::io::interpolate: time outside the ground truth");
+  auto hi = std::lower_bound(gt.begin(), gt.end(), t, [](const EurocState& s, TimeStamp x) { return s.t < x; });
+  if (hi->t == t) return *hi;
+  const EurocState& a = *(hi - 1);
+  const EurocState& b = *hi;
+  const double f = (t - a.t).seconds() / (b.t - a.t).seconds();
+  return EurocState{t,
+                    a.p + f * (b.p - a.p),
+                    a.q.slerp(f, b.q),
+                    a.v + f * (b.v - a.v),
+                    a.b_g + f * (b.b_g - a.b_g),
+                    a.b_a + f * (b.b_a - a.b_a)};
+}
+
+/// The IMU's `sensor.yaml`: T_BS (4×4, row-major `data: [...]`), rate and the four noise figures.
+inline EurocImuSensor readEurocImuSensor(const std::string& path) {
+  std::ifstream in = detail::openOrThrow(path);
+  const std::string name = detail::baseName(path);
+  std::string text = "\n", line;  // a leading newline: every key, the first one too, follows a '\n'
+  std::vector<int> line_of(1, 1);   // line number of every character, for messages
+  for (int number = 1; std::getline(in, line); ++number) {
+    const auto hash = line.find('#');
+    if (hash != std::string::npos && line.rfind("%YAML", 0) != 0) line.erase(hash);
+    text += line + "\n";
+    line_of.resize(text.size(), number);
+  }
+  auto scalar = [&](const std::string& key) {
+    const auto at = text.find("\n" + key + ":");
+    if (at == std::string::npos) throw ReadError("wolfpack.io.parse", name, "missing key \"" + key + "\"");
+    const auto begin = at + key.size() + 2;
+    const auto end = text.find('\n', begin);
+    const std::string value = text.substr(begin, end - begin);
+    char* stop = nullptr;
+    const double v = std::strtod(value.c_str(), &stop);
+    if (stop == value.c_str() || !std::isfinite(v) || value.find_first_not_of(" \t\r", stop - value.c_str()) != std::string::npos)
+      throw ReadError("wolfpack.io.parse", name + ":" + std::to_string(line_of[at + 1]),
+                      "\"" + key + "\" is not a number: \"" + value + "\"");
+    return v;
+  };
+  EurocImuSensor s;
+  s.rate_hz = scalar("rate_hz");
+  s.gyro_noise = scalar("gyroscope_noise_density");
+  s.gyro_drift = scalar("gyroscope_random_walk");
+  s.acc_noise = scalar("accelerometer_noise_density");
+  s.acc_drift = scalar("accelerometer_random_walk");
+  const auto tbs = text.find("\nT_BS:");
+  const auto data = tbs == std::string::npos ? tbs : text.find("data:", tbs);
+  const auto open = data == std::string::npos ? data : text.find('[', data);
+  const auto close = open == std::string::npos ? open : text.find(']', open);
+  if (close == std::string::npos) throw ReadError("wolfpack.io.parse", name, "missing T_BS data: [16 numbers]");
+  std::string numbers = text.substr(open + 1, close - open - 1);
+  std::replace(numbers.begin(), numbers.end(), ',', ' ');
+  const char* p = numbers.c_str();
+  int n = 0;
+  for (char* stop = nullptr;; p = stop) {
+    const double v = std::strtod(p, &stop);
+    if (stop == p) break;
+    if (n < 16) s.T_B_S(n / 4, n % 4) = v;
+    ++n;
+  }
+  if (n != 16 || std::string_view(p).find_first_not_of(" \t\r\n") != std::string_view::npos)
+    throw ReadError("wolfpack.io.parse", name + ":" + std::to_string(line_of[open]),
+                    "T_BS data must hold 16 numbers, got " + std::to_string(n));
+  return s;
+}
+
+}  // namespace wolfpack::io

@@ -1,0 +1,78 @@
+// The EuRoC readers: the real files parse completely, and every malformed input is reported with its
+// file and line, word for word.
+#include "support/data.hpp"
+
+#include <wolfpack/io/euroc.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+using namespace wolfpack;
+
+namespace {
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const std::string path = std::filesystem::temp_directory_path().string() + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+std::string errorOf(auto&& f) {
+  try {
+    f();
+  } catch (const io::ReadError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+}  // namespace
+
+TEST_CASE("io: EuRoC V1_01 IMU, ground truth and sensor.yaml read completely", "[io][euroc]") {
+  const auto imu = io::readEurocImu(test::dataPath("euroc_v1_01_easy/mav0/imu0/data.csv"));
+  CHECK(imu.size() == 29120);  // every data line of the file (29121 lines, one header)
+  CHECK(imu.front().t.ns() == 1403715273262142976);
+  CHECK(imu.front().gyro.x() == Approx(-0.0020943951023931952));
+  CHECK(imu.front().acc.x() == Approx(9.0874956666666655));
+  const auto gt = io::readEurocGroundTruth(test::dataPath("euroc_v1_01_easy/groundtruth_V1_01_easy_fullstate_20hz.csv"));
+  CHECK(gt.size() == 2895);
+  CHECK(gt.front().q.w() == Approx(0.069433).epsilon(1e-4));
+  CHECK(gt.front().b_a.z() == Approx(0.0309774));
+  const auto s = io::readEurocImuSensor(test::dataPath("euroc_v1_01_easy/mav0/imu0/sensor.yaml"));
+  CHECK(s.T_B_S.isIdentity());
+  CHECK(s.rate_hz == 200);
+  CHECK(s.gyro_noise == 1.6968e-04);
+  CHECK(s.acc_drift == 3.0e-3);
+  // interpolate() returns the rows themselves at their stamps and blends between them.
+  CHECK(io::interpolate(gt, gt[10].t).p == gt[10].p);
+  const auto mid = io::interpolate(gt, gt[10].t + (gt[11].t - gt[10].t) / 2);
+  CHECK((mid.p - 0.5 * (gt[10].p + gt[11].p)).norm() < 1e-12);
+}
+
+TEST_CASE("io: malformed EuRoC files are reported with file and line", "[io][euroc][bad-input]") {
+  const std::string header = "#timestamp [ns],w_x,w_y,w_z,a_x,a_y,a_z\n";
+  const std::string good = "1000,0.1,0.2,0.3,9.8,0.0,0.1\n";
+  CHECK(errorOf([&] { io::readEurocImu(writeTemp("wp_short.csv", header + good + "2000,0.1,0.2,0.3,9.8,0.0\n")); }) ==
+        "[wolfpack.io.parse] wp_short.csv:3: expected 7 comma-separated numbers, got 6");
+  CHECK(errorOf([&] { io::readEurocImu(writeTemp("wp_text.csv", header + good + "2000,0.1,abc,0.3,9.8,0.0,0.1\n")); }) ==
+        "[wolfpack.io.parse] wp_text.csv:3: field 3 is not a finite number: \"abc\"");
+  CHECK(errorOf([&] { io::readEurocImu(writeTemp("wp_nan.csv", header + good + "2000,0.1,nan,0.3,9.8,0.0,0.1\n")); }) ==
+        "[wolfpack.io.parse] wp_nan.csv:3: field 3 is not a finite number: \"nan\"");
+  CHECK(errorOf([&] { io::readEurocImu(writeTemp("wp_stamp.csv", header + good + "2e3,0.1,0.2,0.3,9.8,0.0,0.1\n")); }) ==
+        "[wolfpack.io.parse] wp_stamp.csv:3: field 1 is not a time stamp in ns: \"2e3\"");
+  CHECK(errorOf([&] { io::readEurocImu(writeTemp("wp_order.csv", header + good + good)); }) ==
+        "[wolfpack.io.parse] wp_order.csv:3: time stamp 1000 does not increase");
+  CHECK(errorOf([&] { io::readEurocImu(writeTemp("wp_long.csv", header + "1000,0.1,0.2,0.3,9.8,0.0,0.1,7\n")); }) ==
+        "[wolfpack.io.parse] wp_long.csv:2: expected 7 comma-separated numbers, got 8");
+  CHECK(errorOf([&] { io::readEurocImu("/nonexistent/data.csv"); }) ==
+        "[wolfpack.io.file] /nonexistent/data.csv: cannot open file");
+  CHECK(errorOf([&] {
+          io::readEurocImuSensor(writeTemp("wp_sensor.yaml", "T_BS:\n  data: [1, 0, 0]\nrate_hz: 200\n"
+                                                             "gyroscope_noise_density: 1e-4\ngyroscope_random_walk: 1e-5\n"
+                                                             "accelerometer_noise_density: 2e-3\naccelerometer_random_walk: x\n"));
+        }) == "[wolfpack.io.parse] wp_sensor.yaml:7: \"accelerometer_random_walk\" is not a number: \" x\"");
+  // Comments and blank lines are not data; CRLF line ends are accepted.
+  const auto ok = io::readEurocImu(writeTemp("wp_ok.csv", header + "\n" + "1000,0.1,0.2,0.3,9.8,0.0,0.1\r\n"));
+  REQUIRE(ok.size() == 1);
+  CHECK(ok[0].acc.z() == 0.1);
+}
