@@ -29,7 +29,7 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 using namespace wolfpack;
 using namespace wolfpack::test;
 
-TEST_CASE("no heap allocation per sample, per query, per split or per factor evaluation", "[motion][allocation]") {
+TEST_CASE("motion: no heap allocation per sample, per query, per split or per factor evaluation", "[motion][allocation]") {
   using Fx = Fixture<motion::Imu>;
   using Pre = motion::Preintegrator<motion::Imu, double, 2048>;
   auto pre = std::make_unique<Pre>(Fx::model<double>());  // construction may allocate (here: the object itself)

@@ -32,7 +32,7 @@ Delta randomPoint(Rng& rng, double scale = 1.0) {
 
 }  // namespace
 
-TEMPLATE_LIST_TEST_CASE("motion model Jacobians match numeric and autodiff", "[motion][jacobians]", AllModels) {
+TEMPLATE_LIST_TEST_CASE("motion: model Jacobians match numeric and autodiff", "[motion][jacobians]", AllModels) {
   using Fx = typename TestType::Fx;
   using Model = typename TestType::template Model<double>;
   using T_ = motion::ModelTypes<Model>;
@@ -113,7 +113,7 @@ TEMPLATE_LIST_TEST_CASE("motion model Jacobians match numeric and autodiff", "[m
   }
 }
 
-TEMPLATE_TEST_CASE("decoupled manifolds: plus/minus laws and Jacobians", "[motion][jacobians]", motion::Pose2<double>,
+TEMPLATE_TEST_CASE("motion: decoupled manifolds: plus/minus laws and Jacobians", "[motion][jacobians]", motion::Pose2<double>,
                    motion::Pose3<double>, motion::NavState<double>) {
   using X = TestType;
   Rng rng(3);
@@ -132,7 +132,7 @@ TEMPLATE_TEST_CASE("decoupled manifolds: plus/minus laws and Jacobians", "[motio
   }
 }
 
-TEST_CASE("planar arc: exact constant-curvature displacement, series and closed form agree", "[motion]") {
+TEST_CASE("motion: planar arc: exact constant-curvature displacement, series and closed form agree", "[motion]") {
   using K = motion::PlanarKinematics<double>;
   for (double th : {0.0, 1e-9, 1e-4, 0.0999, 0.1001, 1.0, 3.0}) {
     CAPTURE(th);

@@ -28,7 +28,7 @@ using ScalarOfArg = typename std::decay_t<X>::Scalar;
 
 }  // namespace
 
-TEMPLATE_LIST_TEST_CASE("motion factor: zero at ground truth, Jacobians exact", "[motion][factor]", AllModels) {
+TEMPLATE_LIST_TEST_CASE("motion: factor zero at ground truth, Jacobians exact", "[motion][factor]", AllModels) {
   using Fx = typename TestType::Fx;
   using Model = typename TestType::template Model<double>;
   using Factor = motion::MotionFactor<Model>;
@@ -87,7 +87,7 @@ TEMPLATE_LIST_TEST_CASE("motion factor: zero at ground truth, Jacobians exact", 
   }
 }
 
-TEST_CASE("motion factor refuses a singular covariance", "[motion][factor]") {
+TEST_CASE("motion: factor refuses a singular covariance", "[motion][factor]") {
   // An empty buffer has Q_Δ = 0: no information, so the factor is not valid.
   motion::Preintegrator<motion::Odom2d, double, 8> pre;
   pre.reset(TimeStamp::fromSeconds(1.0));

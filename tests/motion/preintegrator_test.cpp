@@ -64,7 +64,7 @@ void requireSame(const Pre& a, const Pre& b) {
 
 }  // namespace
 
-TEST_CASE("imu fused step equals the paper's generic pipeline", "[motion][preintegrator]") {
+TEST_CASE("motion: imu fused step equals the paper's generic pipeline", "[motion][preintegrator]") {
   using Fx = Fixture<motion::Imu>;
   const auto m = Fx::model<double>();
   motion::NavState<double> D_f, D_r;
@@ -100,7 +100,7 @@ TEST_CASE("imu fused step equals the paper's generic pipeline", "[motion][preint
   CHECK((K_f - K_r).norm() <= 1e-12 * K_r.norm());
 }
 
-TEMPLATE_LIST_TEST_CASE("J_delta_calib is the derivative of whole re-integrations", "[motion][preintegrator]",
+TEMPLATE_LIST_TEST_CASE("motion: J_delta_calib is the derivative of whole re-integrations", "[motion][preintegrator]",
                         AllModels) {
   using Fx = typename TestType::Fx;
   using Pre = typename TestType::template Pre<>;
@@ -122,7 +122,7 @@ TEMPLATE_LIST_TEST_CASE("J_delta_calib is the derivative of whole re-integration
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("propagated covariance matches a Monte Carlo of noisy integrations", "[motion][preintegrator]",
+TEMPLATE_LIST_TEST_CASE("motion: propagated covariance matches a Monte Carlo of noisy integrations", "[motion][preintegrator]",
                         AllModels) {
   using Fx = typename TestType::Fx;
   using Pre = typename TestType::template Pre<128>;
@@ -158,7 +158,7 @@ TEMPLATE_LIST_TEST_CASE("propagated covariance matches a Monte Carlo of noisy in
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("split then join equals the unsplit buffer", "[motion][preintegrator]", AllModels) {
+TEMPLATE_LIST_TEST_CASE("motion: split then join equals the unsplit buffer", "[motion][preintegrator]", AllModels) {
   using Fx = typename TestType::Fx;
   using Pre = typename TestType::template Pre<>;
   const auto model = Fx::template model<double>();
@@ -216,7 +216,7 @@ TEMPLATE_LIST_TEST_CASE("split then join equals the unsplit buffer", "[motion][p
   }
 }
 
-TEMPLATE_LIST_TEST_CASE("state queries at buffered times", "[motion][preintegrator]", AllModels) {
+TEMPLATE_LIST_TEST_CASE("motion: state queries at buffered times", "[motion][preintegrator]", AllModels) {
   using Fx = typename TestType::Fx;
   using Pre = typename TestType::template Pre<>;
   const auto us = samples<Fx, typename Pre::Data>(40, 4);
@@ -238,7 +238,7 @@ TEMPLATE_LIST_TEST_CASE("state queries at buffered times", "[motion][preintegrat
   CHECK(pre.state(x0, pre.origin() - Duration::fromNanoseconds(1), x) == motion::Status::kOutOfRange);
 }
 
-TEMPLATE_LIST_TEST_CASE("calibration update re-integrates only beyond the threshold", "[motion][preintegrator]",
+TEMPLATE_LIST_TEST_CASE("motion: calibration update re-integrates only beyond the threshold", "[motion][preintegrator]",
                         AllModels) {
   using Fx = typename TestType::Fx;
   using Pre = typename TestType::template Pre<>;
@@ -258,7 +258,7 @@ TEMPLATE_LIST_TEST_CASE("calibration update re-integrates only beyond the thresh
   }
 }
 
-TEST_CASE("bad samples are refused with a status and change nothing", "[motion][preintegrator][bad-input]") {
+TEST_CASE("motion: bad samples are refused with a status and change nothing", "[motion][preintegrator][bad-input]") {
   using Fx = Fixture<motion::Imu>;
   using Pre = motion::Preintegrator<motion::Imu, double, 64>;
   Pre::Params params;
