@@ -2,13 +2,15 @@
 //
 // Fixture<M> for every model template M: model<T>() builds M<T> with fixed non-trivial parameters
 // (so the same model exists for double and ceres::Jet), data(rng) a plausible sample, calib() a
-// plausible calibration, dt a plausible time step. The generic tests iterate over `AllModels`.
+// plausible calibration, dt a plausible time step. The generic tests iterate over `AllModels`, a
+// list of ModelTag<M>.
 #pragma once
 
 #include <wolfpack/motion/models/diffdrive.hpp>
 #include <wolfpack/motion/models/imu.hpp>
 #include <wolfpack/motion/models/odom2d.hpp>
 #include <wolfpack/motion/models/odom3d.hpp>
+#include <wolfpack/motion/preintegrator.hpp>
 
 #include <Eigen/Core>
 
@@ -107,5 +109,22 @@ struct Fixture<motion::DiffDrive> {
   static Eigen::Vector2d data(Rng& rng) { return uniform<Eigen::Vector2d>(rng, 0.05, 0.3); }
   static Eigen::Vector3d calib() { return Eigen::Vector3d(0.098, 0.102, 0.52); }
 };
+
+/// A model template as a type, for TEMPLATE_LIST_TEST_CASE: its fixture, and pre-integrators of it.
+template <template <class> class M>
+struct ModelTag {
+  template <class T>
+  using Model = M<T>;
+  using Fx = Fixture<M>;
+  template <std::size_t N = 1024, motion::Track Tr = motion::Track::kAll>
+  using Pre = motion::Preintegrator<M, double, N, Tr>;
+};
+
+using AllModels = std::tuple<ModelTag<motion::Imu>, ModelTag<motion::Odom2d>, ModelTag<motion::Odom2dTwist>,
+                             ModelTag<motion::Odom3d>, ModelTag<motion::DiffDrive>>;
+
+/// The scalar of a generic lambda's argument (double, or a ceres::Jet in autodiff checks).
+template <class X>
+using ScalarOfArg = typename std::decay_t<X>::Scalar;
 
 }  // namespace wolfpack::test

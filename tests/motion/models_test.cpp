@@ -12,19 +12,6 @@ using namespace wolfpack::test;
 
 namespace {
 
-template <template <class> class M>
-struct Tag {
-  template <class T>
-  using Model = M<T>;
-  using Fx = Fixture<M>;
-};
-
-using AllModels = std::tuple<Tag<motion::Imu>, Tag<motion::Odom2d>, Tag<motion::Odom2dTwist>, Tag<motion::Odom3d>,
-                             Tag<motion::DiffDrive>>;
-
-template <class X>
-using ScalarOfArg = typename std::decay_t<X>::Scalar;
-
 template <class Delta>
 Delta randomPoint(Rng& rng, double scale = 1.0) {
   return Delta::identity().plus(uniform<typename Delta::Tangent>(rng, -scale, scale));

@@ -11,23 +11,6 @@
 using namespace wolfpack;
 using namespace wolfpack::test;
 
-namespace {
-
-template <template <class> class M>
-struct Tag {
-  template <class T>
-  using Model = M<T>;
-  using Fx = Fixture<M>;
-};
-
-using AllModels = std::tuple<Tag<motion::Imu>, Tag<motion::Odom2d>, Tag<motion::Odom2dTwist>, Tag<motion::Odom3d>,
-                             Tag<motion::DiffDrive>>;
-
-template <class X>
-using ScalarOfArg = typename std::decay_t<X>::Scalar;
-
-}  // namespace
-
 TEMPLATE_LIST_TEST_CASE("motion: factor zero at ground truth, Jacobians exact", "[motion][factor]", AllModels) {
   using Fx = typename TestType::Fx;
   using Model = typename TestType::template Model<double>;

@@ -18,17 +18,6 @@ using namespace wolfpack::test;
 
 namespace {
 
-template <template <class> class M>
-struct Tag {
-  template <class T>
-  using Model = M<T>;
-  using Fx = Fixture<M>;
-  template <std::size_t N = 1024, motion::Track Tr = motion::Track::kAll>
-  using Pre = motion::Preintegrator<M, double, N, Tr>;
-};
-
-using AllModels = std::tuple<Tag<motion::Imu>, Tag<motion::Odom2d>, Tag<motion::Odom2dTwist>, Tag<motion::Odom3d>,
-                             Tag<motion::DiffDrive>>;
 
 constexpr std::int64_t kT0 = 1'000'000'000;  // origin: 1 s
 
