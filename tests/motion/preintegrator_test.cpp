@@ -89,6 +89,25 @@ TEST_CASE("motion: imu fused step equals the paper's generic pipeline", "[motion
   CHECK((K_f - K_r).norm() <= 1e-12 * K_r.norm());
 }
 
+TEST_CASE("motion: imu fused between Jacobians equal the dense products", "[motion][preintegrator]") {
+  // The motion factor uses Imu::betweenJacobiansTimes for G·J_i and G·J_j; it must equal between()'s
+  // dense Jacobians multiplied out, for any G (not only the factor's lower-triangular ones).
+  using Fx = Fixture<motion::Imu>;
+  const auto m = Fx::model<double>();
+  Rng rng(13);
+  for (int k = 0; k < 20; ++k) {
+    const auto x_i = motion::NavState<double>::identity().plus(uniform<Eigen::Matrix<double, 9, 1>>(rng, -2, 2));
+    const auto x_j = x_i.plus(uniform<Eigen::Matrix<double, 9, 1>>(rng, -1, 1));
+    Eigen::Matrix<double, 9, 9> G;
+    for (int c = 0; c < 9; ++c) G.col(c) = uniform<Eigen::Matrix<double, 9, 1>>(rng, -1, 1);
+    Eigen::Matrix<double, 9, 9> J_i, J_j, GJ_i, GJ_j;
+    const auto D = m.between(x_i, x_j, 0.7, &J_i, &J_j);
+    m.betweenJacobiansTimes(x_i, x_j, 0.7, D, G, &GJ_i, &GJ_j);
+    CHECK((GJ_i - G * J_i).norm() <= 1e-13 * (G * J_i).norm());
+    CHECK((GJ_j - G * J_j).norm() <= 1e-13 * (G * J_j).norm());
+  }
+}
+
 TEMPLATE_LIST_TEST_CASE("motion: J_delta_calib is the derivative of whole re-integrations", "[motion][preintegrator]",
                         AllModels) {
   using Fx = typename TestType::Fx;

@@ -26,6 +26,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include <utility>
+
 namespace wolfpack::motion {
 
 namespace detail {
@@ -52,6 +54,7 @@ class MotionFactor {
 
   MotionFactor(const Model& model, const PreintegratedMotion<Model>& motion) : model_(model), motion_(motion) {
     valid_ = sqrtInformation(motion.covariance, W_);
+    WJ_ = W_ * motion.J_delta_calib;
     if constexpr (kDrift) valid_ = sqrtInformation(model.calibDriftCovariance(motion.duration()), W_c_) && valid_;
   }
 
@@ -63,6 +66,7 @@ class MotionFactor {
     MotionFactor<OtherModel> f(model, motion_.template cast<OtherModel>(), detail::NoSqrtInfo{});
     f.W_ = W_.template cast<T>();
     f.W_c_ = W_c_.template cast<T>();
+    f.WJ_ = WJ_.template cast<T>();
     f.valid_ = valid_;
     return f;
   }
@@ -74,31 +78,55 @@ class MotionFactor {
   Residual residual(const State& x_i, const State& x_j, const Calib& c_i, const Calib& c_j,
                     J_res_state* J_r_xi = nullptr, J_res_state* J_r_xj = nullptr, J_res_calib* J_r_ci = nullptr,
                     J_res_calib* J_r_cj = nullptr) const {
-    typename T_::J_delta_state J_e_xi, J_e_xj;  // expected delta w.r.t. the states
-    typename T_::J_delta_delta J_c_tau, J_err_c, J_err_e;
-    const bool jac = J_r_xi || J_r_xj || J_r_ci;
-    const auto expected = model_.between(x_i, x_j, motion_.duration(), J_r_xi ? &J_e_xi : nullptr,
-                                         J_r_xj ? &J_e_xj : nullptr);
-    const auto corrected = motion_.delta.plus(motion_.J_delta_calib * (c_i - motion_.calib), nullptr,
-                                              J_r_ci ? &J_c_tau : nullptr);
-    const Eigen::Matrix<S, kDeltaDim, 1> err =
-        corrected.minus(expected, J_r_ci ? &J_err_c : nullptr, jac ? &J_err_e : nullptr);
+    using Delta = typename Model::Delta;
+    using Rot = typename Delta::Rotation;
+    constexpr int kLin = Delta::kRotOffset, kRot = kDeltaDim - kLin;
+    constexpr bool kFused = HasFusedBetweenJacobians<Model>;
+    typename T_::J_delta_state J_e_xi, J_e_xj;  // expected delta w.r.t. the states (dense path only)
+    const S T = motion_.duration();
+    const Delta expected = model_.between(x_i, x_j, T, !kFused && J_r_xi ? &J_e_xi : nullptr,
+                                          !kFused && J_r_xj ? &J_e_xj : nullptr);
+    const Eigen::Matrix<S, kDeltaDim, 1> tau = motion_.J_delta_calib * (c_i - motion_.calib);
+    const Eigen::Matrix<S, kDeltaDim, 1> err = motion_.delta.plus(tau).minus(expected);
 
-    const auto W = W_.template triangularView<Eigen::Lower>();
+    // The decoupled ⊕/⊖ Jacobians are diag(±I, J_rot) (pose_types.hpp): only their rotation blocks
+    // are formed, and W is lower triangular, so W·diag(±I, J_rot) = [±W_lin, (0; W_rr J_rot)].
+    const auto W_rr = W_.template bottomRightCorner<kRot, kRot>();
     Residual r;
-    r.template head<kDeltaDim>() = W * err;
-    if (J_r_xi) {
-      J_r_xi->template topRows<kDeltaDim>() = W * (J_err_e * J_e_xi);
-      if constexpr (kDrift) J_r_xi->template bottomRows<kCalibDim>().setZero();
+    r.template head<kDeltaDim>() = lowerTimes(W_, err);
+    if (J_r_xi || J_r_xj) {
+      // G = W·J_err_expected,  J_err_expected = diag(−I, −Jl⁻¹(err_θ)).
+      typename T_::J_delta_delta G;
+      G.template leftCols<kLin>() = -W_.template leftCols<kLin>();
+      G.template topRightCorner<kLin, kRot>().setZero();
+      G.template bottomRightCorner<kRot, kRot>() = -W_rr.lazyProduct(Rot::ljacInv(err.template tail<kRot>()));
+      typename T_::J_delta_state G_J_i, G_J_j;
+      if constexpr (kFused) {
+        model_.betweenJacobiansTimes(x_i, x_j, T, expected, G, J_r_xi ? &G_J_i : nullptr, J_r_xj ? &G_J_j : nullptr);
+      } else {
+        if (J_r_xi) G_J_i = G.lazyProduct(J_e_xi);
+        if (J_r_xj) G_J_j = G.lazyProduct(J_e_xj);
+      }
+      if (J_r_xi) {
+        J_r_xi->template topRows<kDeltaDim>() = G_J_i;
+        if constexpr (kDrift) J_r_xi->template bottomRows<kCalibDim>().setZero();
+      }
+      if (J_r_xj) {
+        J_r_xj->template topRows<kDeltaDim>() = G_J_j;
+        if constexpr (kDrift) J_r_xj->template bottomRows<kCalibDim>().setZero();
+      }
     }
-    if (J_r_xj) {
-      J_r_xj->template topRows<kDeltaDim>() = W * (J_err_e * J_e_xj);
-      if constexpr (kDrift) J_r_xj->template bottomRows<kCalibDim>().setZero();
+    if (J_r_ci) {
+      // W·J_err_corrected·J_corrected_tau·J_Δ_c with J_err_corrected·J_corrected_tau = diag(I, H),
+      // H = Jr⁻¹(err_θ)·Jr(τ_θ):  = W J_Δ_c (precomputed) + (0; W_rr (H − I) J_Δ_c,θ).
+      typename Rot::Jacobian H_I = Rot::rjacInv(err.template tail<kRot>()) * Rot::rjac(tau.template tail<kRot>());
+      H_I.diagonal().array() -= S(1);
+      J_r_ci->template topRows<kDeltaDim>() = WJ_;
+      J_r_ci->template middleRows<kRot>(kLin) +=
+          W_rr.lazyProduct(H_I.lazyProduct(motion_.J_delta_calib.template bottomRows<kRot>()));
     }
-    if (J_r_ci) J_r_ci->template topRows<kDeltaDim>() = W * (J_err_c * J_c_tau * motion_.J_delta_calib);
     if constexpr (kDrift) {
-      const auto Wc = W_c_.template triangularView<Eigen::Lower>();
-      r.template tail<kCalibDim>() = Wc * (c_j - c_i);
+      r.template tail<kCalibDim>() = lowerTimes(W_c_, Calib(c_j - c_i));
       if (J_r_ci) J_r_ci->template bottomRows<kCalibDim>() = -W_c_;
       if (J_r_cj) {
         J_r_cj->template topRows<kDeltaDim>().setZero();
@@ -124,6 +152,18 @@ class MotionFactor {
   MotionFactor(const Model& model, const PreintegratedMotion<Model>& motion, detail::NoSqrtInfo)
       : model_(model), motion_(motion) {}
 
+  /// W·M for a lower-triangular W, one row at a time with compile-time lengths (row k reads the first
+  /// k + 1 rows of M). Eigen's triangularView product is a general blocked routine, slower than the
+  /// arithmetic at these sizes.
+  template <int N, class Mat>
+  static Mat lowerTimes(const Eigen::Matrix<S, N, N>& W, const Mat& M) {
+    Mat out;
+    [&]<int... k>(std::integer_sequence<int, k...>) {
+      ((out.row(k) = W.row(k).template head<k + 1>().lazyProduct(M.template topRows<k + 1>())), ...);
+    }(std::make_integer_sequence<int, N>{});
+    return out;
+  }
+
   /// W = L⁻¹ (lower triangular) with Q = L Lᵀ; false if Q is not positive definite.
   template <int N>
   static bool sqrtInformation(const Eigen::Matrix<S, N, N>& Q, Eigen::Matrix<S, N, N>& W) {
@@ -144,6 +184,7 @@ class MotionFactor {
   PreintegratedMotion<Model> motion_;
   SqrtInfo W_ = SqrtInfo::Zero();
   CalibSqrtInfo W_c_ = CalibSqrtInfo::Zero();
+  typename T_::CalibJac WJ_ = T_::CalibJac::Zero();  // W·J_Δ_c, the constant part of J_r_c
   bool valid_ = false;
 };
 

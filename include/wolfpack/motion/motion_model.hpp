@@ -18,6 +18,9 @@
 //   calibDriftCovariance(T) when kDynamicCalib.
 // Optionally `step(Δ̄, Q*, J*, u, c̄, dt)`, a fused update that exploits the model's sparsity; the
 // pre-integrator uses it when present, and tests compare it with the generic referenceStep().
+// Optionally `betweenJacobiansTimes(x_i, x_j, T, D, G, G_J_i*, G_J_j*)`: G·J_i and G·J_j for the
+// Jacobians of D = between(x_i, x_j, T), written to exploit their sparsity; the motion factor uses it
+// when present (a dense kDeltaDim × kStateDim product otherwise), and tests compare the two.
 //
 // WARNING
 //  * Jacobians are with respect to the decoupled right tangents of pose_types.hpp.
@@ -63,5 +66,13 @@ struct ModelTypes {
   using J_state_delta = Eigen::Matrix<S, M::kStateDim, M::kDeltaDim>;
   using J_delta_state = Eigen::Matrix<S, M::kDeltaDim, M::kStateDim>;
 };
+
+/// The optional fused Jacobian product of between() (see above).
+template <class M>
+concept HasFusedBetweenJacobians =
+    requires(const M& m, const typename M::State& x, typename M::Scalar T, const typename M::Delta& D,
+             const typename ModelTypes<M>::J_delta_delta& G, typename ModelTypes<M>::J_delta_state* G_J) {
+      m.betweenJacobiansTimes(x, x, T, D, G, G_J, G_J);
+    };
 
 }  // namespace wolfpack::motion
