@@ -161,6 +161,31 @@ class Imu {
     return D;
   }
 
+  /// G·J_i and G·J_j for D = between(x_i, x_j, T), per 3×3 column block of G = [G_p G_v G_θ]:
+  ///   G J_i = [−G_p Rᵀ,  −T G_p Rᵀ − G_v Rᵀ,  G_p [Δp]× + G_v [Δv]× − G_θ ΔRᵀ],
+  ///   G J_j = [G_p Rᵀ,  G_v Rᵀ,  G_θ]                                     (R = R_i).
+  /// Five 9×3·3×3 products instead of two dense 9×9·9×9 ones (the motion factor's Jacobians).
+  void betweenJacobiansTimes(const State& x_i, const State&, S T, const Delta& D,
+                             const typename T_::J_delta_delta& G, typename T_::J_delta_state* G_J_i,
+                             typename T_::J_delta_state* G_J_j) const {
+    using Cols = Eigen::Matrix<S, 9, 3>;
+    const Mat3 Rt = x_i.R.rotation().transpose();
+    const auto G_p = G.template leftCols<3>(), G_v = G.template middleCols<3>(3), G_t = G.template rightCols<3>();
+    const Cols G_p_Rt = G_p.lazyProduct(Rt), G_v_Rt = G_v.lazyProduct(Rt);
+    if (G_J_i) {
+      G_J_i->template leftCols<3>() = -G_p_Rt;
+      G_J_i->template middleCols<3>(3) = -T * G_p_Rt - G_v_Rt;
+      G_J_i->template rightCols<3>() = G_p.lazyProduct(lie::detail::skew(Vec3(D.p()))) +
+                                       G_v.lazyProduct(lie::detail::skew(Vec3(D.v()))) -
+                                       G_t.lazyProduct(D.R.rotation().transpose());
+    }
+    if (G_J_j) {
+      G_J_j->template leftCols<3>() = G_p_Rt;
+      G_J_j->template middleCols<3>(3) = G_v_Rt;
+      G_J_j->template rightCols<3>() = G_t;
+    }
+  }
+
   /// The fused per-sample update: the same result as the generic pipeline (referenceStep), written
   /// per 3×3 block. With K = −ΔR[a]×, J_Δ_Δ = [I, dt I, ½dt² K; 0, I, dt K; 0, 0, δRᵀ], and with
   /// isotropic noise B Q_u Bᵀ = [¼dt³σ_a² I, ½dt²σ_a² I, 0; ·, dt σ_a² I, 0; ·, ·, dt σ_g² Jr Jrᵀ].
