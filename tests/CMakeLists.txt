@@ -13,7 +13,7 @@ target_link_libraries(wolfpack_test_pch PRIVATE wolfpack::wolfpack Catch2::Catch
 target_precompile_headers(wolfpack_test_pch PRIVATE <Eigen/Core> <Eigen/Geometry> <catch2/catch.hpp>)
 wolfpack_warnings(wolfpack_test_pch)
 
-foreach(area meta lie state params motion io tree solver)
+foreach(area meta lie state params motion io tree problem solver)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,25 @@
+# Runs the compiler on one compile-fail case and checks the outcome (ctest script, cmake -P):
+#   -DCXX=<compiler> -DSOURCE=<file> -DFLAGS=<;-list> 
+# The first line of SOURCE says what must happen:
+#   // expect: <text>          the compile must fail and its diagnostics contain <text>
+#   // expect-success: <why>   the compile must succeed (a control for the harness)
+file(STRINGS "${SOURCE}" first LIMIT_COUNT 1)
+execute_process(COMMAND ${CXX} ${FLAGS} -fsyntax-only "${SOURCE}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(first MATCHES "^// expect-success:")
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "expected ${SOURCE} to compile, it failed:\n${err}")
+  endif()
+  return()
+endif()
+if(NOT first MATCHES "^// expect: (.*)$")
+  message(FATAL_ERROR "${SOURCE}: the first line must be '// expect: <text>' or '// expect-success: <why>'")
+endif()
+set(expected "${CMAKE_MATCH_1}")
+if(rc EQUAL 0)
+  message(FATAL_ERROR "expected ${SOURCE} to fail to compile with \"${expected}\", it compiled")
+endif()
+string(FIND "${err}" "${expected}" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "${SOURCE} failed to compile, but without \"${expected}\":\n${err}")
+endif()
+message(STATUS "failed as expected: ${expected}")

@@ -1,0 +1,16 @@
+wolfpack_add_test(problem_tests SOURCES composition_test.cpp)
+
+# Compile-fail tests: each misuse must be refused with its message (the messages are API too).
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(_cf_flags -std=c++20 -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_SOURCE_DIR}/tests)
+foreach(_dir ${_eigen_inc})
+  list(APPEND _cf_flags -isystem ${_dir})
+endforeach()
+file(GLOB _cf_cases CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail/*.cpp)
+foreach(_case ${_cf_cases})
+  get_filename_component(_name ${_case} NAME_WE)
+  add_test(NAME "problem: compile-fail ${_name}"
+           COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${_cf_flags}" -DSOURCE=${_case}
+                   -P ${PROJECT_SOURCE_DIR}/cmake/run_compile_fail.cmake)
+  set_tests_properties("problem: compile-fail ${_name}" PROPERTIES LABELS compile-fail)
+endforeach()
