@@ -237,32 +237,36 @@ class Imu {
   }
 
   void covarianceStep(typename T_::DeltaCov& Q, const Mat3& K, const Mat3& dRm, const Mat3& Jr, S dt, S h) const {
-    // Blocks of Q (upper triangle is read; Q is symmetric).
-    const Mat3 Qpp = Q.template block<3, 3>(0, 0), Qpv = Q.template block<3, 3>(0, 3),
-               Qpt = Q.template block<3, 3>(0, 6), Qvv = Q.template block<3, 3>(3, 3),
-               Qvt = Q.template block<3, 3>(3, 6), Qtt = Q.template block<3, 3>(6, 6);
-    // M = J_Δ_Δ Q, rows p and v, and the θθ block.
-    const Mat3 KQtp = K * Qpt.transpose(), KQtv = K * Qvt.transpose(), KQtt = K * Qtt;
-    const Mat3 Mpp = Qpp + dt * Qpv.transpose() + h * KQtp;
-    const Mat3 Mpv = Qpv + dt * Qvv + h * KQtv;
-    const Mat3 Mpt = Qpt + dt * Qvt + h * KQtt;
-    const Mat3 Mvv = Qvv + dt * KQtv;
-    const Mat3 Mvt = Qvt + dt * KQtt;
-    const Mat3 MptKt = Mpt * K.transpose(), MvtKt = Mvt * K.transpose();
+    using Mat63 = Eigen::Matrix<S, 6, 3>;
+    using Mat93 = Eigen::Matrix<S, 9, 3>;
+    // Blocks of Q (upper triangle is read; Q is symmetric). Products are stacked into 9×3 and 6×3
+    // column blocks, which Eigen vectorizes down the column, instead of separate 3×3 ones.
+    const Mat3 Qpp = Q.template block<3, 3>(0, 0), Qpv = Q.template block<3, 3>(0, 3), Qvv = Q.template block<3, 3>(3, 3);
+    const Mat93 Q_t = Q.template rightCols<3>();  // (Qpt; Qvt; Qtt)
+    // (K Qtp, K Qtv, K Qtt)ᵀ = Q_t Kᵀ.
+    const Mat93 QtKt = Q_t.lazyProduct(K.transpose());
+    // M = J_Δ_Δ Q, rows p and v.
+    const Mat3 Mpp = Qpp + dt * Qpv.transpose() + h * QtKt.template topRows<3>().transpose();
+    const Mat3 Mpv = Qpv + dt * Qvv + h * QtKt.template middleRows<3>(3).transpose();
+    const Mat3 Mvv = Qvv + dt * QtKt.template middleRows<3>(3).transpose();
+    Mat63 M_t;  // (Mpt; Mvt)
+    M_t.template topRows<3>() = Q_t.template topRows<3>() + dt * Q_t.template middleRows<3>(3) +
+                                h * QtKt.template bottomRows<3>().transpose();
+    M_t.template bottomRows<3>() = Q_t.template middleRows<3>(3) + dt * QtKt.template bottomRows<3>().transpose();
+    const Mat63 MtKt = M_t.lazyProduct(K.transpose());
     // Q ← M J_Δ_Δᵀ + B Q_u Bᵀ.
     const S va = params_.acc_noise * params_.acc_noise, vg = params_.gyro_noise * params_.gyro_noise;
-    Mat3 Q_pp = Mpp + dt * Mpv + h * MptKt;
-    Mat3 Q_pv = Mpv + dt * MptKt;
-    Mat3 Q_vv = Mvv + dt * MvtKt;
+    Mat3 Q_pp = Mpp + dt * Mpv + h * MtKt.template topRows<3>();
+    Mat3 Q_pv = Mpv + dt * MtKt.template topRows<3>();
+    Mat3 Q_vv = Mvv + dt * MtKt.template bottomRows<3>();
     Q_pp.diagonal().array() += S(0.5) * h * dt * va;
     Q_pv.diagonal().array() += h * va;
     Q_vv.diagonal().array() += dt * va;
     Q.template block<3, 3>(0, 0) = Q_pp;
     Q.template block<3, 3>(0, 3) = Q_pv;
-    Q.template block<3, 3>(0, 6) = Mpt * dRm;
     Q.template block<3, 3>(3, 3) = Q_vv;
-    Q.template block<3, 3>(3, 6) = Mvt * dRm;
-    Q.template block<3, 3>(6, 6) = dRm.transpose() * Qtt * dRm + (dt * vg) * (Jr * Jr.transpose());
+    Q.template block<6, 3>(0, 6) = M_t.lazyProduct(dRm);
+    Q.template block<3, 3>(6, 6) = dRm.transpose() * Q_t.template bottomRows<3>() * dRm + (dt * vg) * (Jr * Jr.transpose());
     Q.template block<3, 3>(3, 0) = Q_pv.transpose();
     Q.template block<3, 6>(6, 0) = Q.template block<6, 3>(0, 6).transpose();
   }
