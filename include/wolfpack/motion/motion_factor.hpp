@@ -20,10 +20,10 @@
 //  * For static calibration (kDynamicCalib false) c_j is ignored and J_r_cj is zero.
 #pragma once
 
+#include <wolfpack/motion/detail/fixed_size.hpp>
 #include <wolfpack/motion/motion_model.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include <utility>
@@ -54,7 +54,7 @@ class MotionFactor {
 
   MotionFactor(const Model& model, const PreintegratedMotion<Model>& motion) : model_(model), motion_(motion) {
     valid_ = sqrtInformation(motion.covariance, W_);
-    WJ_ = W_ * motion.J_delta_calib;
+    WJ_ = detail::mul(W_, motion.J_delta_calib);  // not W_ * …: a 9×9·9×6 GEMM (detail/fixed_size.hpp)
     if constexpr (kDrift) valid_ = sqrtInformation(model.calibDriftCovariance(motion.duration()), W_c_) && valid_;
   }
 
@@ -170,13 +170,7 @@ class MotionFactor {
     if constexpr (N == 0) {
       return true;
     } else {
-      const Eigen::LLT<Eigen::Matrix<S, N, N>> llt(Q);
-      if (llt.info() != Eigen::Success) {
-        W.setZero();
-        return false;
-      }
-      W = llt.matrixL().solve(Eigen::Matrix<S, N, N>::Identity());
-      return W.allFinite();
+      return detail::lowerSqrtInformation(Q, W);  // not Eigen::LLT: see motion/detail/fixed_size.hpp
     }
   }
 

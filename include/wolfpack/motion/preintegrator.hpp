@@ -33,6 +33,7 @@
 //  * Capacity is a compile-time size; integrate() answers kBufferFull when it is reached.
 #pragma once
 
+#include <wolfpack/motion/detail/fixed_size.hpp>
 #include <wolfpack/motion/motion_model.hpp>
 #include <wolfpack/motion/status.hpp>
 #include <wolfpack/state/time_stamp.hpp>
@@ -124,8 +125,10 @@ template <class Model>
   typename ModelTypes<Model>::J_delta_delta A, B;
   PreintegratedMotion<Model> r;
   r.delta = m.compose(a.delta, b.delta, b.duration(), &A, &B);
-  r.covariance = A * a.covariance * A.transpose() + B * b.covariance * B.transpose();
-  r.J_delta_calib = A * a.J_delta_calib + B * b.J_delta_calib;
+  // detail::mul, not operator*: 9×9 products would take Eigen's blocked GEMM (detail/fixed_size.hpp).
+  r.covariance = detail::mul(detail::mul(A, a.covariance), A.transpose()) +
+                 detail::mul(detail::mul(B, b.covariance), B.transpose());
+  r.J_delta_calib = detail::mul(A, a.J_delta_calib) + detail::mul(B, b.J_delta_calib);
   r.calib = a.calib;
   r.t_origin = a.t_origin;
   r.t_end = b.t_end;
