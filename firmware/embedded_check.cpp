@@ -5,8 +5,10 @@
 // -fstack-usage. It includes every embedded-safe public header that exists (the generated
 // wolfpack_fw_embedded_headers.hpp, see wolfpack_embedded_headers()), and for every Lie group header
 // present it instantiates the whole group API of docs/conventions.md, Jacobians included, inside an
-// extern "C" entry point per group (one more for state/'s TimeStamp arithmetic): code is generated,
-// not just parsed, and each entry point linked alone gives that part's flash cost. firmware/size_report.cmake then checks the object references no allocation
+// extern "C" entry point per group (one more for state/'s TimeStamp arithmetic, one per motion model:
+// Preintegrator integrate/state/split/join/result/updateCalibration and MotionFactor::residual with every
+// Jacobian): code is generated, not just parsed, and each entry point linked alone gives that part's
+// flash cost. firmware/size_report.cmake then checks the object references no allocation
 // and no exception machinery, has no dynamic stack frames, and reports sizes and the largest frame.
 #include "wolfpack_fw_embedded_headers.hpp"
 
@@ -19,6 +21,8 @@
 #endif
 
 #include <Eigen/Core>
+
+#include <new>  // placement new only (constructs in static storage; allocates nothing)
 
 #ifndef WOLFPACK_FW_SCALAR
 #error "build with -DWOLFPACK_FW_SCALAR=float or double"
@@ -120,4 +124,82 @@ extern "C" void wolfpack_fw_time_stamp(const S* in, S* out) {
   out[0] = S((t1 - t0).seconds());
   out[1] = S(t1.seconds());
 }
+#endif
+
+// motion/: per model, what a firmware front-end runs — a small fixed-capacity pre-integrator fed
+// samples (integrate, both state() forms, deltaAt, correctedDelta, split, join, updateCalibration,
+// result) and the motion factor's residual with all four Jacobians. Capacity 16: the buffer is the
+// object's size, not the code's.
+#if __has_include(<wolfpack/motion/preintegrator.hpp>) && __has_include(<wolfpack/motion/motion_factor.hpp>)
+namespace {
+
+constexpr std::size_t kFwCapacity = 16;
+
+// The pre-integrators live in static storage, as on a microcontroller: zero-initialized bytes (.bss,
+// no static constructor, no function-local static and its __cxa_guard_acquire), constructed in place.
+template <class Pre>
+alignas(Pre) unsigned char g_motion_storage[3][sizeof(Pre)];
+
+template <template <class> class ModelT>
+void exerciseMotion(const S* in, S* out) {
+  namespace motion = wolfpack::motion;
+  using Pre = motion::Preintegrator<ModelT, S, kFwCapacity>;
+  using Model = typename Pre::Model;
+  using Factor = motion::MotionFactor<Model>;
+  using wolfpack::Duration;
+  using wolfpack::TimeStamp;
+  const auto calib = load<typename Pre::Calib>(in);
+  const auto x0 = Pre::State::identity().plus(load<typename Pre::State::Tangent>(in));
+  const TimeStamp t0 = TimeStamp::fromNanoseconds(1'000'000'000);
+  const Duration dt = Duration::fromNanoseconds(5'000'000);
+
+  Pre& pre = *new (g_motion_storage<Pre>[0]) Pre();
+  Pre& first = *new (g_motion_storage<Pre>[1]) Pre();
+  Pre& second = *new (g_motion_storage<Pre>[2]) Pre();
+  pre.reset(t0, calib);
+  unsigned refused = 0;
+  for (int k = 0; k < 8; ++k) {
+    const auto u = load<typename Pre::Data>(in);
+    refused += pre.integrate(t0 + dt * (k + 1), u) != motion::Status::kOk;
+  }
+  typename Pre::State x_t;
+  refused += pre.state(x0, t0 + dt * 3, x_t) != motion::Status::kOk;
+  const typename Pre::State x_last = pre.state(x0);
+  typename Pre::Delta D_t;
+  refused += pre.deltaAt(t0 + dt * 2, D_t) != motion::Status::kOk;
+  const typename Pre::Delta D_c = pre.correctedDelta(calib * S(1.01));
+  refused += pre.split(t0 + dt * 4 + dt / 2, first) != motion::Status::kOk;  // inside a sample interval
+  motion::PreintegratedMotion<Model> joined;
+  refused += motion::join(pre.model(), first.result(), pre.result(), joined) != motion::Status::kOk;
+  second = pre;
+  refused += second.updateCalibration(calib * S(1.5), S(1e-6)) ? 0u : 1u;
+
+  const Factor f(pre.model(), joined);
+  typename Factor::J_res_state J_xi, J_xj;
+  typename Factor::J_res_calib J_ci, J_cj;
+  const typename Factor::Residual r = f.residual(x0, x_last, calib, calib, &J_xi, &J_xj, &J_ci, &J_cj);
+
+  store(x_t.minus(x0), out);
+  store(D_t.minus(D_c), out);
+  store(second.delta().minus(first.delta()), out);
+  store(second.covariance(), out);
+  store(second.jacobianCalib(), out);
+  store(r, out);
+  store(J_xi, out);
+  store(J_xj, out);
+  store(J_ci, out);
+  store(J_cj, out);
+  *out++ = S(refused);
+  *out = S(f.valid());
+}
+
+}  // namespace
+
+#define WOLFPACK_FW_MOTION_ENTRY(name, Model) \
+  extern "C" void name(const S* in, S* out) { exerciseMotion<Model>(in, out); }
+WOLFPACK_FW_MOTION_ENTRY(wolfpack_fw_motion_imu, wolfpack::motion::Imu)
+WOLFPACK_FW_MOTION_ENTRY(wolfpack_fw_motion_odom2d, wolfpack::motion::Odom2d)
+WOLFPACK_FW_MOTION_ENTRY(wolfpack_fw_motion_odom2d_twist, wolfpack::motion::Odom2dTwist)
+WOLFPACK_FW_MOTION_ENTRY(wolfpack_fw_motion_odom3d, wolfpack::motion::Odom3d)
+WOLFPACK_FW_MOTION_ENTRY(wolfpack_fw_motion_diffdrive, wolfpack::motion::DiffDrive)
 #endif
