@@ -10,8 +10,9 @@
 #
 #   wolfpack_add_firmware_program(<name> SOURCES <src...> [DEFINITIONS <d...>] [INCLUDE_DIRECTORIES <dir...>])
 #       Cross-builds <name>.elf in the current binary dir, linked with the harness in firmware/
-#       (startup.c, mps2_an386.ld, newlib semihosting). Sources may be .c or .cpp; WOLFPACK_FIRMWARE=1
-#       is defined, wolfpack's include/ and Eigen are on the include path, firmware/wolfpack_fw.h too.
+#       (startup.c, mps2_an386.ld, newlib semihosting). Sources may be .c or .cpp (built with
+#       -fstack-usage: <name>.fw/<source>.su); WOLFPACK_FIRMWARE=1 is defined, wolfpack's include/
+#       and Eigen are on the include path, firmware/wolfpack_fw.h too.
 #       Creates the custom target <name> (part of `all`). Sets <name>_ELF in the caller's scope.
 #
 #   wolfpack_add_firmware_test(<name> SOURCES <src...> [EXPECTED_OUTPUT_FROM <host-target>]
@@ -103,7 +104,8 @@ function(wolfpack_add_firmware_program name)
     message(FATAL_ERROR "wolfpack_add_firmware_program(${name}): SOURCES is required")
   endif()
   set(_dir "${CMAKE_CURRENT_BINARY_DIR}/${name}.fw")
-  set(_flags -DWOLFPACK_FIRMWARE=1)
+  # -fstack-usage: <obj without .o>.su next to each object, for firmware/program_report.cmake.
+  set(_flags -DWOLFPACK_FIRMWARE=1 -fstack-usage)
   foreach(_d IN LISTS ARG_DEFINITIONS)
     list(APPEND _flags "-D${_d}")
   endforeach()

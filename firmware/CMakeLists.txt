@@ -43,3 +43,29 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/include/wolfpack/lie/so3.hpp")
     DEFINITIONS WOLFPACK_DEMO_SCALAR=float EXPECTED_OUTPUT_FROM firmware_so3_integration_host
     RTOL 1e-4 ATOL 2e-5 ICOUNT TIMEOUT 30)
 endif()
+
+# --- 4. the motion layer on the board: IMU pre-integration with covariance and bias Jacobian -----------
+# Board (float) against host (double), same source, same input (generated in double on both).
+# Tolerance RTOL 1e-4, ATOL 1e-5: each keyframe is 50 float steps; float rounding (6e-8 per operation)
+# accumulated over them gives, measured, max |diff| 1e-6 and max relative 8e-6 over the 208 numbers
+# (Δ printed to 1e-7, σ's in mm / mm/s / mrad ~ 0.1..1, J_Δ_c ~ 0.03..0.3). The bound leaves 10x margin
+# over the measured float error and still fails a 1e-4 relative error in any covariance or Jacobian entry
+# (the σ's are printed in scaled units so that RTOL, not ATOL, governs them: variances of 1e-8 would pass
+# any ATOL).
+if(EXISTS "${PROJECT_SOURCE_DIR}/include/wolfpack/motion/models/imu.hpp")
+  add_executable(firmware_imu_preintegration_host imu_preintegration.cpp)
+  target_link_libraries(firmware_imu_preintegration_host PRIVATE wolfpack::wolfpack)
+  wolfpack_warnings(firmware_imu_preintegration_host)
+  wolfpack_add_firmware_test(firmware_imu_preintegration SOURCES imu_preintegration.cpp
+    DEFINITIONS WOLFPACK_DEMO_SCALAR=float EXPECTED_OUTPUT_FROM firmware_imu_preintegration_host
+    RTOL 1e-4 ATOL 1e-5 ICOUNT TIMEOUT 60)
+  # Its code size (text/data/bss) and the -fstack-usage frames of the motion functions, in the CI log.
+  if(WOLFPACK_FIRMWARE_ENABLED)
+    add_test(NAME firmware_imu_preintegration_size COMMAND "${CMAKE_COMMAND}"
+      "-DSIZE=${WOLFPACK_ARM_SIZE}" "-DNM=${WOLFPACK_ARM_NM}" "-DELF=${CMAKE_CURRENT_BINARY_DIR}/firmware_imu_preintegration.elf"
+      "-DSU_FILES=${CMAKE_CURRENT_BINARY_DIR}/firmware_imu_preintegration.fw/imu_preintegration.cpp.su"
+      "-DPATTERN=wolfpack::motion::" -DMAX_FRAME=${WOLFPACK_FIRMWARE_MAX_STACK_FRAME}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/program_report.cmake")
+    set_tests_properties(firmware_imu_preintegration_size PROPERTIES LABELS firmware)
+  endif()
+endif()
