@@ -139,9 +139,10 @@ const Stream<Eigen::Vector2d>& wheelStream() {
 // --- models as used in the streams ---
 
 template <class S>
-motion::Imu<S> imuModel() {
+motion::Imu<S> imuModel(bool mounted = true) {
   motion::ImuParams<double> p;  // EuRoC's ADIS16448 figures
-  p.R_b_s = lie::SO3d::exp(Eigen::Vector3d(0.01, -0.02, 1.57)).rotation();  // a mounted IMU (the slower branch)
+  if (mounted)  // a mounted IMU (the slower branch); EuRoC's IMU frame is the body frame (R_b_s = I)
+    p.R_b_s = lie::SO3d::exp(Eigen::Vector3d(0.01, -0.02, 1.57)).rotation();
   return motion::Imu<S>(p.template cast<S>());
 }
 template <class S>
@@ -193,6 +194,10 @@ using Pre = motion::Preintegrator<M, S, kCapacity, kTrack>;
 template <Track kTrack>
 void StreamImu(benchmark::State& s) {
   runStream<Pre<motion::Imu, double, kTrack>>(s, imuModel<double>(), imuStream(), imuBias<double>());
+}
+template <Track kTrack>
+void StreamImuBodyFrame(benchmark::State& s) {
+  runStream<Pre<motion::Imu, double, kTrack>>(s, imuModel<double>(false), imuStream(), imuBias<double>());
 }
 template <Track kTrack>
 void StreamImuFloat(benchmark::State& s) {
@@ -373,6 +378,7 @@ void QueryImuAtTime(benchmark::State& state) {
   const auto ms = benchmark::kMillisecond;
   RegisterBenchmark("stream/imu/all/double", StreamImu<Track::kAll>)->Unit(ms);
   RegisterBenchmark("stream/imu/delta/double", StreamImu<Track::kDelta>)->Unit(ms);
+  RegisterBenchmark("stream/imu_body_frame/all/double", StreamImuBodyFrame<Track::kAll>)->Unit(ms);
   RegisterBenchmark("stream/imu/all/float", StreamImuFloat<Track::kAll>)->Unit(ms);
   RegisterBenchmark("stream/imu/delta/float", StreamImuFloat<Track::kDelta>)->Unit(ms);
   RegisterBenchmark("stream/imu_generic/all/double", StreamImuGeneric<Track::kAll>)->Unit(ms);

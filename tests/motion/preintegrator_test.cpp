@@ -65,6 +65,8 @@ TEST_CASE("motion: imu fused step equals the paper's generic pipeline", "[motion
     m.step(D_f, &Q_f, &J_f, u, Fx::calib(), Fx::dt);
     motion::referenceStep(m, D_r, &Q_r, &J_r, u, Fx::calib(), Fx::dt);
   }
+  // The fused step keeps the rotation rows in the delta's start frame: map them back first.
+  m.fusedToRight(D_f, &Q_f, &J_f);
   CHECK(D_f.minus(D_r).norm() < 1e-12);
   CHECK((Q_f - Q_r).norm() <= 1e-12 * Q_r.norm());
   CHECK((J_f - J_r).norm() <= 1e-12 * J_r.norm());
@@ -84,6 +86,7 @@ TEST_CASE("motion: imu fused step equals the paper's generic pipeline", "[motion
     m0.step(E_f, &P_f, &K_f, u, Fx::calib(), Fx::dt);
     motion::referenceStep(m0, E_r, &P_r, &K_r, u, Fx::calib(), Fx::dt);
   }
+  m0.fusedToRight(E_f, &P_f, &K_f);
   CHECK(E_f.minus(E_r).norm() < 1e-12);
   CHECK((P_f - P_r).norm() <= 1e-12 * P_r.norm());
   CHECK((K_f - K_r).norm() <= 1e-12 * K_r.norm());

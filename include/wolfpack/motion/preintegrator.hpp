@@ -42,6 +42,7 @@
 
 #include <array>
 #include <cstddef>
+#include <type_traits>
 
 namespace wolfpack::motion {
 
@@ -107,6 +108,13 @@ void referenceStep(const Model& m, typename Model::Delta& D, typename ModelTypes
   }
   if (J) *J = J_D_D * *J + J_D_v * J_v_c;
 }
+
+/// A fused step that keeps Q_Δ and J_Δ_c in a frame of its own provides fusedToRight(Δ̄, Q*, J*).
+template <class Model>
+concept HasFusedFrame = requires(const Model& m, const typename Model::Delta& D,
+                                 typename ModelTypes<Model>::DeltaCov* Q, typename ModelTypes<Model>::CalibJac* J) {
+  m.fusedToRight(D, Q, J);
+};
 
 template <class Model>
 concept HasFusedStep = requires(const Model& m, typename Model::Delta& D, typename ModelTypes<Model>::DeltaCov* Q,
@@ -185,20 +193,21 @@ class Preintegrator {
   std::size_t size() const { return size_; }
   S duration() const { return S((last() - origin_).seconds()); }
   const Delta& delta() const { return delta_; }
-  const DeltaCov& covariance() const { return cov_; }
-  const CalibJac& jacobianCalib() const { return J_calib_; }
+  /// Q_Δ and J_Δ_c in the right tangent of Δ̄ (a fused model step may keep them in its own frame).
+  DeltaCov covariance() const { return rightFrame(cov_, nullptr); }
+  CalibJac jacobianCalib() const { return rightFrame(J_calib_, nullptr); }
   const Calib& calibration() const { return calib_; }
   const Model& model() const { return model_; }
   const Params& params() const { return params_; }
 
   /// Δ(c) = Δ̄ ⊕ J_Δ_c (c − c̄), for the latest delta.
-  Delta correctedDelta(const Calib& c) const { return delta_.plus(J_calib_ * (c - calib_)); }
+  Delta correctedDelta(const Calib& c) const { return delta_.plus(jacobianCalib() * (c - calib_)); }
 
   PreintegratedMotion<Model> result() const {
     PreintegratedMotion<Model> r;
     r.delta = delta_;
-    r.covariance = cov_;
-    r.J_delta_calib = J_calib_;
+    r.covariance = covariance();
+    r.J_delta_calib = jacobianCalib();
     r.calib = calib_;
     r.t_origin = origin_;
     r.t_end = last();
@@ -290,6 +299,19 @@ class Preintegrator {
       model_.step(delta_, Q, J, u, calib_, dt);
     else
       referenceStep(model_, delta_, Q, J, u, calib_, dt);
+  }
+
+  /// The right-tangent form of what step() keeps: the identity unless the model's fused step keeps Q_Δ
+  /// and J_Δ_c in a frame of its own (HasFusedFrame), which it then converts.
+  template <class M>
+  M rightFrame(M m, std::nullptr_t) const {
+    if constexpr (HasFusedStep<Model> && HasFusedFrame<Model>) {
+      if constexpr (std::is_same_v<M, DeltaCov>)
+        model_.fusedToRight(delta_, &m, nullptr);
+      else
+        model_.fusedToRight(delta_, nullptr, &m);
+    }
+    return m;
   }
 
   /// Integrates a sample already known to be valid and in order (re-integration, split).

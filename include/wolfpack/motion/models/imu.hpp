@@ -186,11 +186,16 @@ class Imu {
     }
   }
 
-  /// The fused per-sample update: the same result as the generic pipeline (referenceStep), written
-  /// per 3×3 block. With K = −ΔR[a]×, J_Δ_Δ = [I, dt I, ½dt² K; 0, I, dt K; 0, 0, δRᵀ], and with
-  /// isotropic noise B Q_u Bᵀ = [¼dt³σ_a² I, ½dt²σ_a² I, 0; ·, dt σ_a² I, 0; ·, ·, dt σ_g² Jr Jrᵀ].
-  /// Only the upper block triangle of Q is computed, then mirrored. The rotation rows of J_Δ_c never
-  /// depend on b_a (that block stays zero), so its products are skipped.
+  /// The fused per-sample update: the generic pipeline's result (referenceStep), written per 3×3
+  /// block, with the rotation part of Q_Δ and J_Δ_c kept in the delta's *start* frame: the left
+  /// perturbation ΔR = Exp(φ) ΔR̄, φ = ΔR τ_θ. There J_Δ_Δ has an identity rotation block,
+  ///   J_Δ_Δ = [I, dt I, ½dt² K; 0, I, dt K; 0, 0, I],  K = −[ΔR a]×  (k = ΔR a: cross products only),
+  /// and the noise and bias enter the rotation through G = ΔR' Jr(ω dt) dt, ΔR' = ΔR δR:
+  ///   B Q_u Bᵀ = [¼dt³σ_a² I, ½dt²σ_a² I, 0; ·, dt σ_a² I, 0; ·, ·, σ_g²/dt G Gᵀ]  (isotropic noise),
+  ///   J_Δ_c ← J_Δ_Δ J_Δ_c − [½dt² ΔR R_b_s, 0; dt ΔR R_b_s, 0; 0, G R_b_s].
+  /// That saves the δRᵀ(·)δR products of the right form; fusedToRight() maps Q and J back to the right
+  /// tangent (τ_θ = ΔRᵀ φ) when they are read. Only the upper block triangle of Q is computed, then
+  /// mirrored; the rotation rows of J_Δ_c never depend on b_a (that block stays zero).
   void step(Delta& D, typename T_::DeltaCov* Q, typename T_::CalibJac* J, const Data& u, const Calib& c,
             S dt) const {
     const Vec3 a = mounted_ ? Vec3(params_.R_b_s * (u.template head<3>() - c.template head<3>()))
@@ -200,17 +205,28 @@ class Imu {
     Mat3 Jr;
     const lie::SO3<S> dR = lie::SO3<S>::exp(w * dt, (Q || J) ? &Jr : nullptr);
     const Mat3 R = D.R.rotation();
+    const Vec3 k = R * a;  // the acceleration in the delta's start frame
     const S h = S(0.5) * dt * dt;
-
-    if (Q || J) {
-      const Mat3 K = -R * lie::detail::skew(a);
-      const Mat3 dRm = dR.rotation();
-      if (Q) covarianceStep(*Q, K, dRm, Jr, dt, h);
-      if (J) calibJacobianStep(*J, K, dRm, R, Jr, dt, h);
-    }
-    D.p() += D.v() * dt + R * (h * a);
-    D.v() += R * (dt * a);
+    D.p() += D.v() * dt + h * k;
+    D.v() += dt * k;
     D.R = D.R.compose(dR);
+    if (Q || J) {
+      const Mat3 RJr = D.R.rotation() * Jr;  // G / dt
+      if (Q) covarianceStep(*Q, k, RJr, dt, h);
+      if (J) calibJacobianStep(*J, k, R, RJr, dt, h);
+    }
+  }
+
+  /// Maps a Q_Δ and J_Δ_c kept by step() (rotation in the start frame) to the right tangent of D:
+  /// T = diag(I, I, ΔRᵀ), Q ← T Q Tᵀ, J ← T J.
+  void fusedToRight(const Delta& D, typename T_::DeltaCov* Q, typename T_::CalibJac* J) const {
+    const Mat3 R = D.R.rotation();
+    if (Q) {
+      Q->template block<6, 3>(0, 6) = Q->template block<6, 3>(0, 6) * R;
+      Q->template block<3, 3>(6, 6) = R.transpose() * Q->template block<3, 3>(6, 6) * R;
+      Q->template block<3, 6>(6, 0) = Q->template block<6, 3>(0, 6).transpose();
+    }
+    if (J) J->template bottomRows<3>() = R.transpose() * J->template bottomRows<3>();
   }
 
  private:
@@ -236,25 +252,33 @@ class Imu {
     return out;
   }
 
-  void covarianceStep(typename T_::DeltaCov& Q, const Mat3& K, const Mat3& dRm, const Mat3& Jr, S dt, S h) const {
-    using Mat63 = Eigen::Matrix<S, 6, 3>;
-    using Mat93 = Eigen::Matrix<S, 9, 3>;
-    // Blocks of Q (upper triangle is read; Q is symmetric). Products are stacked into 9×3 and 6×3
-    // column blocks, which Eigen vectorizes down the column, instead of separate 3×3 ones.
-    const Mat3 Qpp = Q.template block<3, 3>(0, 0), Qpv = Q.template block<3, 3>(0, 3), Qvv = Q.template block<3, 3>(3, 3);
-    const Mat93 Q_t = Q.template rightCols<3>();  // (Qpt; Qvt; Qtt)
-    // (K Qtp, K Qtv, K Qtt)ᵀ = Q_t Kᵀ.
-    const Mat93 QtKt = Q_t.lazyProduct(K.transpose());
-    // M = J_Δ_Δ Q, rows p and v.
-    const Mat3 Mpp = Qpp + dt * Qpv.transpose() + h * QtKt.template topRows<3>().transpose();
-    const Mat3 Mpv = Qpv + dt * Qvv + h * QtKt.template middleRows<3>(3).transpose();
-    const Mat3 Mvv = Qvv + dt * QtKt.template middleRows<3>(3).transpose();
-    Mat63 M_t;  // (Mpt; Mvt)
-    M_t.template topRows<3>() = Q_t.template topRows<3>() + dt * Q_t.template middleRows<3>(3) +
-                                h * QtKt.template bottomRows<3>().transpose();
-    M_t.template bottomRows<3>() = Q_t.template middleRows<3>(3) + dt * QtKt.template bottomRows<3>().transpose();
-    const Mat63 MtKt = M_t.lazyProduct(K.transpose());
-    // Q ← M J_Δ_Δᵀ + B Q_u Bᵀ.
+  /// [k]× X, column by column (a skew product is two-thirds of a 3×3 product).
+  template <class X>
+  static Eigen::Matrix<S, 3, X::ColsAtCompileTime> skewTimes(const Vec3& k, const Eigen::MatrixBase<X>& x) {
+    Eigen::Matrix<S, 3, X::ColsAtCompileTime> out;
+    for (int j = 0; j < X::ColsAtCompileTime; ++j) out.col(j) = lie::detail::cross(k, x.col(j));
+    return out;
+  }
+
+  /// Q ← J_Δ_Δ Q J_Δ_Δᵀ + B Q_u Bᵀ in the start frame, K = −[k]×: with M = J_Δ_Δ Q,
+  /// Q' = [M_pp + dt M_pv + ½dt² M_pθ Kᵀ, M_pv + dt M_pθ Kᵀ, M_pθ; ·, M_vv + dt M_vθ Kᵀ, M_vθ; ·, ·, Q_θθ].
+  void covarianceStep(typename T_::DeltaCov& Q, const Vec3& k, const Mat3& RJr, S dt, S h) const {
+    const Mat3 Qvp = Q.template block<3, 3>(3, 0);
+    const Mat3 Qvv = Q.template block<3, 3>(3, 3);
+    const Eigen::Matrix<S, 6, 3> Qt = Q.template block<6, 3>(0, 6);  // (Q_pθ; Q_vθ)
+    const Mat3 Qtt = Q.template block<3, 3>(6, 6);
+    // K Q_θ• = −[k]× Q_θ•, for the columns p, v, θ.
+    const Mat3 KQtp = -skewTimes(k, Qt.template topRows<3>().transpose());
+    const Mat3 KQtv = -skewTimes(k, Qt.template bottomRows<3>().transpose());
+    const Mat3 KQtt = -skewTimes(k, Qtt);
+    const Mat3 Mpp = Q.template block<3, 3>(0, 0) + dt * Qvp + h * KQtp;
+    const Mat3 Mpv = Q.template block<3, 3>(0, 3) + dt * Qvv + h * KQtv;
+    const Mat3 Mvv = Qvv + dt * KQtv;
+    Eigen::Matrix<S, 6, 3> Mt;  // (M_pθ; M_vθ)
+    Mt.template topRows<3>() = Qt.template topRows<3>() + dt * Qt.template bottomRows<3>() + h * KQtt;
+    Mt.template bottomRows<3>() = Qt.template bottomRows<3>() + dt * KQtt;
+    // M_•θ Kᵀ = M_•θ [k]× = −([k]× M_•θᵀ)ᵀ.
+    const Eigen::Matrix<S, 6, 3> MtKt = -skewTimes(k, Mt.transpose()).transpose();
     const S va = params_.acc_noise * params_.acc_noise, vg = params_.gyro_noise * params_.gyro_noise;
     Mat3 Q_pp = Mpp + dt * Mpv + h * MtKt.template topRows<3>();
     Mat3 Q_pv = Mpv + dt * MtKt.template topRows<3>();
@@ -265,23 +289,22 @@ class Imu {
     Q.template block<3, 3>(0, 0) = Q_pp;
     Q.template block<3, 3>(0, 3) = Q_pv;
     Q.template block<3, 3>(3, 3) = Q_vv;
-    Q.template block<6, 3>(0, 6) = M_t.lazyProduct(dRm);
-    Q.template block<3, 3>(6, 6) = dRm.transpose() * Q_t.template bottomRows<3>() * dRm + (dt * vg) * (Jr * Jr.transpose());
+    Q.template block<6, 3>(0, 6) = Mt;
+    Q.template block<3, 3>(6, 6) = Qtt + (dt * vg) * RJr.lazyProduct(RJr.transpose());
     Q.template block<3, 3>(3, 0) = Q_pv.transpose();
-    Q.template block<3, 6>(6, 0) = Q.template block<6, 3>(0, 6).transpose();
+    Q.template block<3, 6>(6, 0) = Mt.transpose();
   }
 
-  void calibJacobianStep(typename T_::CalibJac& J, const Mat3& K, const Mat3& dRm, const Mat3& R, const Mat3& Jr,
-                         S dt, S h) const {
-    // J rows (p, v, θ) × cols (b_a, b_g); J_θ,b_a ≡ 0.
-    const Mat3 KJtg = K * J.template block<3, 3>(6, 3);
+  /// J_Δ_c ← J_Δ_Δ J_Δ_c + B J_v_c in the start frame; rows (p, v, θ) × cols (b_a, b_g), J_θ,b_a ≡ 0.
+  void calibJacobianStep(typename T_::CalibJac& J, const Vec3& k, const Mat3& R, const Mat3& RJr, S dt, S h) const {
+    const Mat3 KJtg = -skewTimes(k, J.template block<3, 3>(6, 3));
     const Mat3 RRbs = mounted_ ? Mat3(R * params_.R_b_s) : R;
-    const Mat3 JrRbs = mounted_ ? Mat3(Jr * params_.R_b_s) : Jr;
+    const Mat3 GRbs = mounted_ ? Mat3(RJr * params_.R_b_s) : RJr;
     J.template block<3, 3>(0, 0) += dt * J.template block<3, 3>(3, 0) - h * RRbs;
     J.template block<3, 3>(0, 3) += dt * J.template block<3, 3>(3, 3) + h * KJtg;
     J.template block<3, 3>(3, 0) -= dt * RRbs;
     J.template block<3, 3>(3, 3) += dt * KJtg;
-    J.template block<3, 3>(6, 3) = dRm.transpose() * J.template block<3, 3>(6, 3) - dt * JrRbs;
+    J.template block<3, 3>(6, 3) -= dt * GRbs;
   }
 
   ImuParams<S> params_;
