@@ -4,6 +4,12 @@ find_package(Catch2 2.13 REQUIRED)
 if(WOLFPACK_SANITIZE)
   add_compile_options(-fsanitize=${WOLFPACK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=${WOLFPACK_SANITIZE})
+  # Under ASan, Eigen stops trusting malloc's 16-byte alignment and pads its heap blocks itself
+  # (handmade_aligned_malloc), while the uninstrumented libceres frees and allocates plain malloc
+  # blocks: a matrix made in libceres and freed here (GradientChecker's results) is then freed at
+  # the wrong address. libceres already relies on (ASan's) malloc being 16-byte aligned in this very
+  # process, so the tests do the same and share its Eigen ABI.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 include(${PROJECT_SOURCE_DIR}/cmake/WolfpackTesting.cmake)
 
