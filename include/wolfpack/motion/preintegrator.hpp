@@ -194,8 +194,8 @@ class Preintegrator {
   S duration() const { return S((last() - origin_).seconds()); }
   const Delta& delta() const { return delta_; }
   /// Q_Δ and J_Δ_c in the right tangent of Δ̄ (a fused model step may keep them in its own frame).
-  DeltaCov covariance() const { return rightFrame(cov_, nullptr); }
-  CalibJac jacobianCalib() const { return rightFrame(J_calib_, nullptr); }
+  DeltaCov covariance() const { return rightFrame(cov_); }
+  CalibJac jacobianCalib() const { return rightFrame(J_calib_); }
   const Calib& calibration() const { return calib_; }
   const Model& model() const { return model_; }
   const Params& params() const { return params_; }
@@ -304,7 +304,7 @@ class Preintegrator {
   /// The right-tangent form of what step() keeps: the identity unless the model's fused step keeps Q_Δ
   /// and J_Δ_c in a frame of its own (HasFusedFrame), which it then converts.
   template <class M>
-  M rightFrame(M m, std::nullptr_t) const {
+  M rightFrame(M m) const {
     if constexpr (HasFusedStep<Model> && HasFusedFrame<Model>) {
       if constexpr (std::is_same_v<M, DeltaCov>)
         model_.fusedToRight(delta_, &m, nullptr);
