@@ -23,16 +23,15 @@
 //    shared/data/README.md): use the full-state file for frame-exact comparisons.
 #pragma once
 
+#include <wolfpack/io/detail/text_lines.hpp>
+#include <wolfpack/io/error.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <cerrno>
-#include <charconv>
 #include <cmath>
-#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
@@ -41,13 +40,6 @@
 #include <vector>
 
 namespace wolfpack::io {
-
-/// A dataset file could not be read; the message names the file and the line.
-class ReadError : public std::runtime_error {
- public:
-  ReadError(const std::string& id, const std::string& where, const std::string& what)
-      : std::runtime_error("[" + id + "] " + where + ": " + what) {}
-};
 
 struct EurocImuSample {
   TimeStamp t;
@@ -73,91 +65,16 @@ struct EurocImuSensor {
   double acc_drift = 0;   // accelerometer_random_walk [m/s³/√Hz]
 };
 
-namespace detail {
-
-inline std::string baseName(const std::string& path) {
-  const auto slash = path.find_last_of('/');
-  return slash == std::string::npos ? path : path.substr(slash + 1);
-}
-
-inline std::ifstream openOrThrow(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw ReadError("wolfpack.io.file", path, "cannot open file");
-  return in;
-}
-
-/// Splits a CSV line into exactly N numbers; the first is the integer stamp [ns].
-template <int N>
-void parseCsvLine(std::string_view line, const std::string& where, std::int64_t& stamp, double (&values)[N - 1]) {
-  int field = 0;
-  std::size_t pos = 0;
-  while (pos <= line.size()) {
-    std::size_t end = line.find(',', pos);
-    if (end == std::string_view::npos) end = line.size();
-    std::string_view tok = line.substr(pos, end - pos);
-    while (!tok.empty() && (tok.front() == ' ' || tok.front() == '\t')) tok.remove_prefix(1);
-    while (!tok.empty() && (tok.back() == ' ' || tok.back() == '\t' || tok.back() == '\r')) tok.remove_suffix(1);
-    if (field < N) {
-      bool ok = !tok.empty();
-      if (ok && field == 0) {
-        const auto r = std::from_chars(tok.data(), tok.data() + tok.size(), stamp);
-        ok = r.ec == std::errc() && r.ptr == tok.data() + tok.size();
-      } else if (ok) {
-        const std::string s(tok);  // strtod: from_chars for double is not in every libstdc++ 12 build path
-        char* stop = nullptr;
-        errno = 0;
-        values[field - 1] = std::strtod(s.c_str(), &stop);
-        ok = stop == s.c_str() + s.size() && errno == 0 && std::isfinite(values[field - 1]);
-      }
-      if (!ok)
-        throw ReadError("wolfpack.io.parse", where,
-                        "field " + std::to_string(field + 1) + " is not a " + (field == 0 ? "time stamp in ns" : "finite number") +
-                            ": \"" + std::string(tok) + "\"");
-    }
-    ++field;
-    pos = end + 1;
-  }
-  if (field != N)
-    throw ReadError("wolfpack.io.parse", where,
-                    "expected " + std::to_string(N) + " comma-separated numbers, got " + std::to_string(field));
-}
-
-inline bool isComment(std::string_view line) {
-  const auto first = line.find_first_not_of(" \t\r");
-  return first == std::string_view::npos || line[first] == '#';
-}
-
-/// Reads every data line of a CSV file of N numbers, calling make(stamp, values) for each.
-template <int N, class Row, class Make>
-std::vector<Row> readCsv(const std::string& path, Make make) {
-  std::ifstream in = openOrThrow(path);
-  std::vector<Row> rows;
-  std::string line;
-  const std::string name = baseName(path);
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (isComment(line)) continue;
-    const std::string where = name + ":" + std::to_string(number);
-    std::int64_t stamp = 0;
-    double values[N - 1];
-    parseCsvLine<N>(line, where, stamp, values);
-    const TimeStamp t = TimeStamp::fromNanoseconds(stamp);
-    if (!rows.empty() && t <= rows.back().t)
-      throw ReadError("wolfpack.io.parse", where, "time stamp " + std::to_string(stamp) + " does not increase");
-    rows.push_back(make(t, values));
-  }
-  return rows;
-}
-
-}  // namespace detail
-
 inline std::vector<EurocImuSample> readEurocImu(const std::string& path) {
-  return detail::readCsv<7, EurocImuSample>(path, [](TimeStamp t, const double (&v)[6]) {
+  return detail::readRows<7, EurocImuSample>(path, detail::Separator::kComma, detail::kNanoseconds,
+                                             [](TimeStamp t, const double (&v)[6], const std::string&) {
     return EurocImuSample{t, Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Vector3d(v[3], v[4], v[5])};
   });
 }
 
 inline std::vector<EurocState> readEurocGroundTruth(const std::string& path) {
-  return detail::readCsv<17, EurocState>(path, [](TimeStamp t, const double (&v)[16]) {
+  return detail::readRows<17, EurocState>(path, detail::Separator::kComma, detail::kNanoseconds,
+                                          [](TimeStamp t, const double (&v)[16], const std::string&) {
     return EurocState{t,
                       Eigen::Vector3d(v[0], v[1], v[2]),
                       Eigen::Quaterniond(v[3], v[4], v[5], v[6]).normalized(),
