@@ -329,3 +329,18 @@ constexpr F forEach(F f) {
 }
 
 }  // namespace wolfpack::meta
+
+namespace wolfpack::meta {
+
+// ---------------------------------------------------------------------------------------------
+// withIndex<N>(i, f): calls f(std::integral_constant<std::size_t, I>{}) for the I == i (< N), with a
+// fold of comparisons: run-time index → compile-time index, no table of function pointers, no
+// virtual call. Does nothing when i >= N.
+template <std::size_t N, class F>
+constexpr void withIndex(std::size_t i, F&& f) {
+  [&]<std::size_t... Is>(std::index_sequence<Is...>) {
+    (static_cast<void>(i == Is ? (f(std::integral_constant<std::size_t, Is>{}), true) : false), ...);
+  }(std::make_index_sequence<N>{});
+}
+
+}  // namespace wolfpack::meta

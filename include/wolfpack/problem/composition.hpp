@@ -31,6 +31,7 @@
 #pragma once
 
 #include <wolfpack/meta/fixed_string.hpp>
+#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/state/state_key.hpp>
 
@@ -38,28 +39,6 @@
 #include <type_traits>
 
 namespace wolfpack {
-
-// --- where a factor's state blocks live ---------------------------------------------------------
-
-template <class Key, std::size_t I = 0>
-struct FrameBlock {
-  using KeyType = Key;
-  static constexpr std::size_t kFrame = I;
-};
-template <class Key, std::size_t I = 0>
-struct CaptureBlock {
-  using KeyType = Key;
-  static constexpr std::size_t kFrame = I;
-};
-template <class Key>
-struct SensorBlock {
-  using KeyType = Key;
-};
-template <class Landmark, class Key>
-struct LandmarkBlock {
-  using LandmarkType = Landmark;
-  using KeyType = Key;
-};
 
 // --- the parts ------------------------------------------------------------------------------------
 
@@ -229,6 +208,7 @@ struct Composition {
   static_assert((detail::CheckPart<Parts>::value && ...));
   static_assert(sizeof...(Parts) > 0, "wolfpack::Problem<Space, Parts...>: a problem needs at least one Sensor<…>");
 
+  using SpaceType = Space;
   using Sensors = meta::TypeList<Parts...>;
   static_assert(meta::NamesUnique<Sensors>,
                 "wolfpack::Problem<Space, Parts...>: two sensors have the same name; give each Sensor<\"name\", …> "

@@ -1,0 +1,725 @@
+// wolfpack/tree/tree.hpp — the WOLF tree of one Problem type: storage, bidirectional links,
+// block activation, removal, check(), and the change log a solver back-end mirrors.
+//
+// What: Tree<C> (C = problem::Composition<…>) stores
+//   Hardware   one SensorNode<S> per sensor (its static parameter blocks)
+//   Trajectory keyframes in time order → Capture<S> → Feature → FactorNode<F>
+//   Map        LandmarkNode<L> per landmark kind
+// in pools (stable addresses, stable handles). Every link is kept both ways: frame ↔ captures,
+// capture ↔ features, feature ↔ factors, and factor → the node of each of its places with that
+// node's "constrained by" back-link. addFactor<S>() resolves each place of F (FrameBlock,
+// CaptureBlock, SensorBlock, LandmarkBlock; problem/factor.hpp) to its block once, activating it.
+// A block is active while some factor uses it; only active blocks appear in the change log
+// (`events()`), which a back-end drains to mirror the tree incrementally.
+//
+// Minimal use (the Problem does this for its processors):
+//   tree::Tree<C> tree;
+//   auto kf = tree.addFrame(t);
+//   auto cap = tree.addCapture<0>(kf, t);
+//   auto feat = tree.addFeature(tree.ref(cap), z, cov);
+//   auto fac = tree.addFactor<0>(feat, MyFactor{…}, {.frames = {kf}, .captures = {tree.ref(cap)}});
+//   tree.remove(tree.ref(kf));    // its captures, features, factors, and the factors constraining it
+//   assert(tree.check().ok());
+//
+// Invariants (check() verifies each): every link resolves and has its back-link; a factor's block
+// pointers are the blocks of the nodes it names; each block's use count is its number of places;
+// active ⇔ uses > 0 ⇔ serial != 0; the time index holds exactly the live frames.
+//
+// WARNING
+//  * Not thread-safe: one thread owns the tree (a threaded back-end works on its own copy).
+//  * pruneEmptyParents(true) (WOLF's option) makes remove() of a factor/feature/capture climb and
+//    remove parents left empty; removing a node downward never prunes.
+#pragma once
+
+#include <wolfpack/meta/type_list.hpp>
+#include <wolfpack/problem/factor.hpp>
+#include <wolfpack/state/time_stamp.hpp>
+#include <wolfpack/tree/nodes.hpp>
+#include <wolfpack/tree/pool.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <iterator>
+#include <map>
+#include <string>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace wolfpack::tree {
+
+/// One change a back-end must mirror. Blocks are named by their owner and key index (resolve with
+/// Tree::visitBlock) and by serial (unique over the tree's life); factors by their NodeRef.
+struct Event {
+  enum class Type : std::uint8_t {
+    kBlockAdded,    // a block became active (first factor using it)
+    kBlockRemoved,  // no factor uses it any more (or its node is gone)
+    kBlockFixed,    // its fixed flag changed
+    kBlockPrior,    // its prior was set or cleared
+    kBlockValue,    // its value was set from outside the solver
+    kFactorAdded,
+    kFactorRemoved,
+  };
+  Type type;
+  std::uint64_t serial = 0;  // blocks
+  NodeRef node;              // the block's owner, or the factor
+  std::uint16_t key = 0;     // the block's index among its owner's keys
+};
+
+/// The frames, captures, … a factor links: frames[I] is the I-th frame of its places, captures[I]
+/// the capture at that frame (for CaptureBlock places), landmark the landmark of LandmarkBlock places.
+template <class F, class FrameT>
+struct Links {
+  std::array<Handle<FrameT>, kFactorFrames<F>> frames{};
+  std::array<NodeRef, kFactorFrames<F>> captures{};
+  NodeRef landmark{};
+};
+
+/// The outcome of Tree::check(): empty problems() means every invariant holds.
+struct CheckReport {
+  std::vector<std::string> problems;
+  bool ok() const { return problems.empty(); }
+};
+
+namespace detail {
+template <class C, class Seq>
+struct TreeTypes;
+template <class C, std::size_t... S>
+struct TreeTypes<C, std::index_sequence<S...>> {
+  using Space = typename C::SpaceType;
+  using FrameT = Frame<Space, typename C::FrameKeys>;
+  template <std::size_t I>
+  using SensorAt = meta::At<I, typename C::Sensors>;
+  template <std::size_t I>
+  using CaptureAt = Capture<Space, typename SensorAt<I>::Policy::DynamicKeys, FrameT, I>;
+  template <std::size_t I>
+  using SensorNodeAt = SensorNode<Space, typename SensorAt<I>::Policy::StaticKeys>;
+  using CapturePools = std::tuple<Pool<CaptureAt<S>>...>;
+  using SensorNodes = std::tuple<SensorNodeAt<S>...>;
+};
+template <class Space, class List>
+struct LandmarkPools;
+template <class Space, class... L>
+struct LandmarkPools<Space, meta::TypeList<L...>> {
+  using type = std::tuple<Pool<LandmarkNode<Space, L>>...>;
+};
+template <class List>
+struct FactorPools;
+template <class... F>
+struct FactorPools<meta::TypeList<F...>> {
+  using type = std::tuple<Pool<FactorNode<F>>...>;
+};
+inline void eraseRef(std::vector<NodeRef>& v, const NodeRef& r) {
+  const auto it = std::find(v.begin(), v.end(), r);
+  if (it != v.end()) v.erase(it);
+}
+}  // namespace detail
+
+template <class C>
+class Tree {
+  static constexpr std::size_t kSensors = meta::Size<typename C::Sensors>;
+  using Types = detail::TreeTypes<C, std::make_index_sequence<kSensors>>;
+
+ public:
+  using Composition = C;
+  using Space = typename C::SpaceType;
+  using FrameKeys = typename C::FrameKeys;
+  using FactorKinds = typename C::FactorKinds;
+  using LandmarkKinds = typename C::LandmarkKinds;
+  using FrameT = typename Types::FrameT;
+  template <std::size_t S>
+  using SensorT = typename Types::template SensorAt<S>;
+  template <std::size_t S>
+  using CaptureT = typename Types::template CaptureAt<S>;
+  template <std::size_t S>
+  using SensorNodeT = typename Types::template SensorNodeAt<S>;
+  template <class F>
+  using FactorT = FactorNode<F>;
+  template <class L>
+  using LandmarkT = LandmarkNode<Space, L>;
+  static constexpr std::size_t kNumSensors = kSensors;
+  static constexpr std::size_t kNumFactorKinds = meta::Size<FactorKinds>;
+  static constexpr std::size_t kNumLandmarkKinds = meta::Size<LandmarkKinds>;
+  template <class F>
+  static constexpr std::size_t kFactorIndex = meta::IndexOf<F, FactorKinds>;
+  template <class L>
+  static constexpr std::size_t kLandmarkIndex = meta::IndexOf<L, LandmarkKinds>;
+
+  Tree() = default;
+  Tree(const Tree&) = delete;
+  Tree& operator=(const Tree&) = delete;
+
+  // --- references ---------------------------------------------------------------------------
+  static NodeRef ref(Handle<FrameT> h) { return NodeRef::of(NodeKind::kFrame, 0, h); }
+  template <class Cap>
+    requires requires { Cap::kSensor; }
+  static NodeRef ref(Handle<Cap> h) { return NodeRef::of(NodeKind::kCapture, Cap::kSensor, h); }
+  static NodeRef ref(Handle<Feature> h) { return NodeRef::of(NodeKind::kFeature, 0, h); }
+  template <class F>
+  static NodeRef ref(Handle<FactorT<F>> h) { return NodeRef::of(NodeKind::kFactor, kFactorIndex<F>, h); }
+  template <class L>
+  static NodeRef ref(Handle<LandmarkT<L>> h) { return NodeRef::of(NodeKind::kLandmark, kLandmarkIndex<L>, h); }
+  static NodeRef sensorRef(std::size_t s) { return NodeRef{NodeKind::kSensor, static_cast<std::uint16_t>(s), 0, 0}; }
+
+  // --- access -------------------------------------------------------------------------------
+  FrameT* frame(Handle<FrameT> h) { return frames_.get(h); }
+  const FrameT* frame(Handle<FrameT> h) const { return frames_.get(h); }
+  template <class Cap>
+    requires requires { Cap::kSensor; }
+  Cap* capture(Handle<Cap> h) { return std::get<Cap::kSensor>(captures_).get(h); }
+  template <class Cap>
+    requires requires { Cap::kSensor; }
+  const Cap* capture(Handle<Cap> h) const { return std::get<Cap::kSensor>(captures_).get(h); }
+  Feature* feature(Handle<Feature> h) { return features_.get(h); }
+  const Feature* feature(Handle<Feature> h) const { return features_.get(h); }
+  template <class F>
+  FactorT<F>* factor(Handle<FactorT<F>> h) { return std::get<kFactorIndex<F>>(factors_).get(h); }
+  template <class F>
+  const FactorT<F>* factor(Handle<FactorT<F>> h) const { return std::get<kFactorIndex<F>>(factors_).get(h); }
+  template <class L>
+  LandmarkT<L>* landmark(Handle<LandmarkT<L>> h) { return std::get<kLandmarkIndex<L>>(landmarks_).get(h); }
+  template <class L>
+  const LandmarkT<L>* landmark(Handle<LandmarkT<L>> h) const { return std::get<kLandmarkIndex<L>>(landmarks_).get(h); }
+  template <std::size_t S>
+  SensorNodeT<S>& sensor() { return std::get<S>(sensors_); }
+  template <std::size_t S>
+  const SensorNodeT<S>& sensor() const { return std::get<S>(sensors_); }
+
+  template <std::size_t S>
+  Pool<CaptureT<S>>& captures() { return std::get<S>(captures_); }
+  template <std::size_t S>
+  const Pool<CaptureT<S>>& captures() const { return std::get<S>(captures_); }
+  template <class F>
+  Pool<FactorT<F>>& factors() { return std::get<kFactorIndex<F>>(factors_); }
+  template <class F>
+  const Pool<FactorT<F>>& factors() const { return std::get<kFactorIndex<F>>(factors_); }
+  template <class L>
+  Pool<LandmarkT<L>>& landmarks() { return std::get<kLandmarkIndex<L>>(landmarks_); }
+  template <class L>
+  const Pool<LandmarkT<L>>& landmarks() const { return std::get<kLandmarkIndex<L>>(landmarks_); }
+  const Pool<FrameT>& framePool() const { return frames_; }
+  const Pool<Feature>& featurePool() const { return features_; }
+
+  /// The keyframes in time order (stamp in ns → handle).
+  const std::map<std::int64_t, Handle<FrameT>>& trajectory() const { return by_time_; }
+  std::size_t numFrames() const { return frames_.size(); }
+  Handle<FrameT> firstFrame() const { return by_time_.empty() ? Handle<FrameT>{} : by_time_.begin()->second; }
+  Handle<FrameT> lastFrame() const { return by_time_.empty() ? Handle<FrameT>{} : by_time_.rbegin()->second; }
+  /// The keyframe nearest to t within `tolerance` (inclusive), or null.
+  Handle<FrameT> frameNear(TimeStamp t, Duration tolerance) const {
+    if (by_time_.empty()) return {};
+    auto it = by_time_.lower_bound(t.ns());
+    Handle<FrameT> best;
+    std::int64_t best_dt = tolerance.ns() + 1;
+    auto consider = [&](auto i) {
+      const std::int64_t dt = i->first > t.ns() ? i->first - t.ns() : t.ns() - i->first;
+      if (dt < best_dt) best_dt = dt, best = i->second;
+    };
+    if (it != by_time_.end()) consider(it);
+    if (it != by_time_.begin()) consider(std::prev(it));
+    return best;
+  }
+  /// The last keyframe at or before t, or null.
+  Handle<FrameT> frameAtOrBefore(TimeStamp t) const {
+    auto it = by_time_.upper_bound(t.ns());
+    return it == by_time_.begin() ? Handle<FrameT>{} : std::prev(it)->second;
+  }
+
+  // --- building -----------------------------------------------------------------------------
+  /// A keyframe at t (the existing one if there is a keyframe at exactly t). Its blocks start inactive.
+  Handle<FrameT> addFrame(TimeStamp t) {
+    if (auto it = by_time_.find(t.ns()); it != by_time_.end()) return it->second;
+    const Handle<FrameT> h = frames_.emplace(t);
+    by_time_.emplace(t.ns(), h);
+    return h;
+  }
+
+  template <std::size_t S>
+  Handle<CaptureT<S>> addCapture(Handle<FrameT> f, TimeStamp t) {
+    FrameT* fr = frame(f);
+    if (!fr) return {};
+    const Handle<CaptureT<S>> h = std::get<S>(captures_).emplace(t, f);
+    fr->captures.push_back(ref(h));
+    return h;
+  }
+
+  Handle<Feature> addFeature(NodeRef capture, Eigen::VectorXd z, Eigen::MatrixXd cov) {
+    std::vector<Handle<Feature>>* list = nullptr;
+    withCapture(capture, [&](auto& c) { list = &c.features; });
+    if (!list) return {};
+    const Handle<Feature> h = features_.emplace(capture, std::move(z), std::move(cov));
+    list->push_back(h);
+    return h;
+  }
+
+  template <class L>
+  Handle<LandmarkT<L>> addLandmark(L data) {
+    return landmarks<L>().emplace(std::move(data));
+  }
+
+  /// A factor of sensor S's processor on `feature`, its places resolved through `links` and
+  /// activated; null (and nothing changes) when a linked node does not exist.
+  template <std::size_t S, class F>
+  Handle<FactorT<F>> addFactor(Handle<Feature> feat, F f, const Links<F, FrameT>& links, Loss loss = {}) {
+    Feature* ft = feature(feat);
+    if (!ft) return {};
+    constexpr std::size_t kPlaces = FactorT<F>::kPlaces;
+    std::array<NodeRef, kPlaces> owner{};
+    std::array<std::size_t, kPlaces> key{};
+    bool ok = true;
+    [&]<std::size_t... P>(std::index_sequence<P...>) {
+      ((ok = ok && resolvePlace<S>(static_cast<meta::At<P, typename F::Blocks>*>(nullptr), links, owner[P], key[P])), ...);
+    }(std::make_index_sequence<kPlaces>{});
+    if (!ok) return {};
+    const Handle<FactorT<F>> h = factors<F>().emplace(std::move(f), feat, loss);
+    FactorT<F>& node = *factor(h);
+    const NodeRef me = ref(h);
+    node.owner = owner;
+    node.key = key;
+    for (std::size_t p = 0; p < kPlaces; ++p) {
+      visitBlockSlot(owner[p], key[p], [&](auto& block, std::uint32_t& uses, std::uint64_t& serial) {
+        if (uses++ == 0) {
+          serial = ++next_serial_;
+          events_.push_back({Event::Type::kBlockAdded, serial, owner[p], static_cast<std::uint16_t>(key[p])});
+        }
+        node.data[p] = block.data();
+        node.serial[p] = serial;
+      });
+      if (std::find(owner.begin(), owner.begin() + p, owner[p]) == owner.begin() + p)
+        withConstrainedBy(owner[p], [&](std::vector<NodeRef>& by) { by.push_back(me); });
+    }
+    ft->factors.push_back(me);
+    events_.push_back({Event::Type::kFactorAdded, 0, me, 0});
+    return h;
+  }
+
+  // --- block flags, priors, values (through the tree, so a back-end hears of them) ----------
+  template <class F>
+  void setBlock(NodeRef owner, std::size_t key, F&& change, Event::Type what) {
+    std::uint64_t s = 0;
+    visitBlockSlot(owner, key, [&](auto& block, std::uint32_t&, std::uint64_t& serial) {
+      change(block);
+      s = serial;
+    });
+    if (s != 0) events_.push_back({what, s, owner, static_cast<std::uint16_t>(key)});
+  }
+  void setFixed(NodeRef owner, std::size_t key, bool fixed) {
+    setBlock(owner, key, [&](auto& b) { b.setFixed(fixed); }, Event::Type::kBlockFixed);
+  }
+
+  // --- removal ------------------------------------------------------------------------------
+  void pruneEmptyParents(bool on) { prune_ = on; }
+  bool pruneEmptyParents() const { return prune_; }
+
+  /// Removes the node, what hangs from it and the factors constraining it; false for a stale ref.
+  bool remove(NodeRef r) { return removeImpl(r, prune_); }
+
+  // --- the change log -----------------------------------------------------------------------
+  const std::vector<Event>& events() const { return events_; }
+  std::vector<Event> takeEvents() { return std::exchange(events_, {}); }
+  void clearEvents() { events_.clear(); }
+
+  // --- visiting blocks ----------------------------------------------------------------------
+  /// f(StateBlock<G>&) for block `key` of node `owner`; false when the node does not exist.
+  template <class F>
+  bool visitBlock(NodeRef owner, std::size_t key, F&& f) {
+    bool found = false;
+    visitBlockSlot(owner, key, [&](auto& block, std::uint32_t&, std::uint64_t&) {
+      f(block);
+      found = true;
+    });
+    return found;
+  }
+  /// The serial of an active block (0: inactive or no such node).
+  std::uint64_t serialOf(NodeRef owner, std::size_t key) {
+    std::uint64_t s = 0;
+    visitBlockSlot(owner, key, [&](auto&, std::uint32_t&, std::uint64_t& serial) { s = serial; });
+    return s;
+  }
+
+  /// f(FactorT<F>&) for a factor ref; false when it does not exist.
+  template <class Fn>
+  bool visitFactor(NodeRef r, Fn&& fn) {
+    bool found = false;
+    if (r.kind != NodeKind::kFactor) return false;
+    meta::withIndex<kNumFactorKinds>(r.type, [&](auto k) {
+      using F = meta::At<decltype(k)::value, FactorKinds>;
+      if (auto* n = factor(r.template as<FactorT<F>>())) fn(*n), found = true;
+    });
+    return found;
+  }
+  template <class Fn>
+  bool visitFactor(NodeRef r, Fn&& fn) const {
+    return const_cast<Tree*>(this)->visitFactor(r, [&](const auto& n) { fn(n); });
+  }
+
+  /// f(CaptureT<S>&) for a capture ref of any sensor; false when it does not exist.
+  template <class Fn>
+  bool withCapture(NodeRef r, Fn&& fn) {
+    bool found = false;
+    if (r.kind != NodeKind::kCapture) return false;
+    meta::withIndex<kSensors>(r.type, [&](auto s) {
+      if (auto* c = capture(r.template as<CaptureT<decltype(s)::value>>())) fn(*c), found = true;
+    });
+    return found;
+  }
+  template <class Fn>
+  bool withCapture(NodeRef r, Fn&& fn) const {
+    return const_cast<Tree*>(this)->withCapture(r, [&](const auto& c) { fn(c); });
+  }
+
+  bool exists(NodeRef r) const {
+    switch (r.kind) {
+      case NodeKind::kFrame: return frames_.contains(r.template as<FrameT>());
+      case NodeKind::kCapture: return withCapture(r, [](const auto&) {});
+      case NodeKind::kFeature: return features_.contains(r.template as<Feature>());
+      case NodeKind::kFactor: return visitFactor(r, [](const auto&) {});
+      case NodeKind::kLandmark: {
+        bool found = false;
+        meta::withIndex<kNumLandmarkKinds>(r.type, [&](auto k) {
+          using L = meta::At<decltype(k)::value, LandmarkKinds>;
+          found = landmarks<L>().contains(r.template as<LandmarkT<L>>());
+        });
+        return found;
+      }
+      case NodeKind::kSensor: return r.type < kSensors;
+    }
+    return false;
+  }
+
+  // --- check --------------------------------------------------------------------------------
+  CheckReport check() const;
+
+ private:
+  // Resolves one place of a factor to (owner, key index).
+  template <std::size_t S, class K, std::size_t I, class F>
+  bool resolvePlace(FrameBlock<K, I>*, const Links<F, FrameT>& l, NodeRef& owner, std::size_t& key) {
+    if (!frames_.contains(l.frames[I])) return false;
+    owner = ref(l.frames[I]);
+    key = meta::IndexOf<K, FrameKeys>;
+    return true;
+  }
+  template <std::size_t S, class K, std::size_t I, class F>
+  bool resolvePlace(CaptureBlock<K, I>*, const Links<F, FrameT>& l, NodeRef& owner, std::size_t& key) {
+    const NodeRef c = l.captures[I];
+    if (c.kind != NodeKind::kCapture || c.type != S || !std::get<S>(captures_).contains(c.template as<CaptureT<S>>())) return false;
+    owner = c;
+    key = meta::IndexOf<K, typename SensorT<S>::Policy::DynamicKeys>;
+    return true;
+  }
+  template <std::size_t S, class K, class F>
+  bool resolvePlace(SensorBlock<K>*, const Links<F, FrameT>&, NodeRef& owner, std::size_t& key) {
+    owner = sensorRef(S);
+    key = meta::IndexOf<K, typename SensorT<S>::Policy::StaticKeys>;
+    return true;
+  }
+  template <std::size_t S, class L, class K, class F>
+  bool resolvePlace(LandmarkBlock<L, K>*, const Links<F, FrameT>& l, NodeRef& owner, std::size_t& key) {
+    if (l.landmark.kind != NodeKind::kLandmark || l.landmark.type != kLandmarkIndex<L> ||
+        !landmarks<L>().contains(l.landmark.template as<LandmarkT<L>>()))
+      return false;
+    owner = l.landmark;
+    key = meta::IndexOf<K, typename L::Keys>;
+    return true;
+  }
+
+  template <class BlocksT, class Fn>
+  static void visitIn(BlocksT& blocks, std::size_t key, Fn& fn) {
+    blocks.forEach([&](auto k, auto, auto& block) {
+      if (k.value == key) fn(block, blocks.uses[k.value], blocks.serial[k.value]);
+    });
+  }
+
+ public:
+  /// fn(StateBlock&, uses&, serial&) for block `key` of `owner` (internal bookkeeping; check/print use it).
+  template <class Fn>
+  void visitBlockSlot(NodeRef owner, std::size_t key, Fn&& fn) {
+    switch (owner.kind) {
+      case NodeKind::kFrame:
+        if (auto* f = frame(owner.template as<FrameT>())) visitIn(f->blocks, key, fn);
+        return;
+      case NodeKind::kCapture:
+        withCapture(owner, [&](auto& c) { visitIn(c.blocks, key, fn); });
+        return;
+      case NodeKind::kLandmark:
+        meta::withIndex<kNumLandmarkKinds>(owner.type, [&](auto k) {
+          using L = meta::At<decltype(k)::value, LandmarkKinds>;
+          if (auto* n = landmark(owner.template as<LandmarkT<L>>())) visitIn(n->blocks, key, fn);
+        });
+        return;
+      case NodeKind::kSensor:
+        meta::withIndex<kSensors>(owner.type, [&](auto s) { visitIn(sensor<decltype(s)::value>().blocks, key, fn); });
+        return;
+      case NodeKind::kFeature:
+      case NodeKind::kFactor:
+        return;
+    }
+  }
+  template <class Fn>
+  void visitBlockSlot(NodeRef owner, std::size_t key, Fn&& fn) const {
+    const_cast<Tree*>(this)->visitBlockSlot(owner, key, [&](const auto& b, const std::uint32_t& u, const std::uint64_t& s) { fn(b, u, s); });
+  }
+
+  /// fn(std::vector<NodeRef>&) on the "constrained by" list of a node that has one.
+  template <class Fn>
+  void withConstrainedBy(NodeRef owner, Fn&& fn) {
+    switch (owner.kind) {
+      case NodeKind::kFrame:
+        if (auto* f = frame(owner.template as<FrameT>())) fn(f->constrained_by);
+        return;
+      case NodeKind::kCapture:
+        withCapture(owner, [&](auto& c) { fn(c.constrained_by); });
+        return;
+      case NodeKind::kLandmark:
+        meta::withIndex<kNumLandmarkKinds>(owner.type, [&](auto k) {
+          using L = meta::At<decltype(k)::value, LandmarkKinds>;
+          if (auto* n = landmark(owner.template as<LandmarkT<L>>())) fn(n->constrained_by);
+        });
+        return;
+      case NodeKind::kSensor:
+        meta::withIndex<kSensors>(owner.type, [&](auto s) { fn(sensor<decltype(s)::value>().constrained_by); });
+        return;
+      case NodeKind::kFeature:
+      case NodeKind::kFactor:
+        return;
+    }
+  }
+
+ private:
+  bool removeImpl(NodeRef r, bool prune) {
+    switch (r.kind) {
+      case NodeKind::kFrame: return removeFrame(r.template as<FrameT>());
+      case NodeKind::kCapture: return removeCapture(r, prune);
+      case NodeKind::kFeature: return removeFeature(r.template as<Feature>(), prune);
+      case NodeKind::kFactor: return removeFactor(r, prune);
+      case NodeKind::kLandmark: return removeLandmark(r);
+      case NodeKind::kSensor: return false;  // the hardware is the type
+    }
+    return false;
+  }
+
+  void removeConstraining(std::vector<NodeRef> by) {  // a copy: removal edits the node's list
+    for (const NodeRef& f : by) removeFactor(f, false);
+  }
+
+  bool removeFactor(NodeRef r, bool prune) {
+    Handle<Feature> feat;
+    bool found = false;
+    meta::withIndex<kNumFactorKinds>(r.type, [&](auto k) {
+      using F = meta::At<decltype(k)::value, FactorKinds>;
+      FactorT<F>* n = r.kind == NodeKind::kFactor ? factor(r.template as<FactorT<F>>()) : nullptr;
+      if (!n) return;
+      found = true;
+      feat = n->feature;
+      for (std::size_t p = 0; p < FactorT<F>::kPlaces; ++p) {
+        visitBlockSlot(n->owner[p], n->key[p], [&](auto&, std::uint32_t& uses, std::uint64_t& serial) {
+          if (--uses == 0) {
+            events_.push_back({Event::Type::kBlockRemoved, serial, n->owner[p], static_cast<std::uint16_t>(n->key[p])});
+            serial = 0;
+          }
+        });
+        withConstrainedBy(n->owner[p], [&](std::vector<NodeRef>& by) { detail::eraseRef(by, r); });
+      }
+      events_.push_back({Event::Type::kFactorRemoved, 0, r, 0});
+      factors<F>().erase(r.template as<FactorT<F>>());
+    });
+    if (!found) return false;
+    if (Feature* ft = feature(feat)) {
+      detail::eraseRef(ft->factors, r);
+      if (prune && ft->factors.empty()) removeFeature(feat, true);
+    }
+    return true;
+  }
+
+  bool removeFeature(Handle<Feature> h, bool prune) {
+    Feature* ft = feature(h);
+    if (!ft) return false;
+    const std::vector<NodeRef> facs = ft->factors;
+    for (const NodeRef& f : facs) removeFactor(f, false);
+    const NodeRef cap = ft->capture;
+    features_.erase(h);
+    bool empty = false;
+    withCapture(cap, [&](auto& c) {
+      c.features.erase(std::remove(c.features.begin(), c.features.end(), h), c.features.end());
+      empty = c.features.empty() && c.constrained_by.empty();
+    });
+    if (prune && empty) removeCapture(cap, true);
+    return true;
+  }
+
+  bool removeCapture(NodeRef r, bool prune) {
+    Handle<FrameT> parent;
+    bool found = false;
+    meta::withIndex<kSensors>(r.type, [&](auto s) {
+      constexpr std::size_t S = decltype(s)::value;
+      CaptureT<S>* c = r.kind == NodeKind::kCapture ? capture(r.template as<CaptureT<S>>()) : nullptr;
+      if (!c) return;
+      found = true;
+      parent = c->frame;
+      const std::vector<Handle<Feature>> feats = c->features;
+      for (const Handle<Feature>& f : feats) removeFeature(f, false);
+      removeConstraining(c->constrained_by);
+      std::get<S>(captures_).erase(r.template as<CaptureT<S>>());
+    });
+    if (!found) return false;
+    if (FrameT* f = frame(parent)) {
+      detail::eraseRef(f->captures, r);
+      if (prune && f->captures.empty() && f->constrained_by.empty()) removeFrame(parent);
+    }
+    return true;
+  }
+
+  bool removeFrame(Handle<FrameT> h) {
+    FrameT* f = frame(h);
+    if (!f) return false;
+    const std::vector<NodeRef> caps = f->captures;
+    for (const NodeRef& c : caps) removeCapture(c, false);
+    removeConstraining(frame(h)->constrained_by);
+    by_time_.erase(frame(h)->t.ns());
+    frames_.erase(h);
+    return true;
+  }
+
+  bool removeLandmark(NodeRef r) {
+    bool found = false;
+    meta::withIndex<kNumLandmarkKinds>(r.type, [&](auto k) {
+      using L = meta::At<decltype(k)::value, LandmarkKinds>;
+      LandmarkT<L>* n = landmark(r.template as<LandmarkT<L>>());
+      if (!n) return;
+      found = true;
+      removeConstraining(n->constrained_by);
+      landmarks<L>().erase(r.template as<LandmarkT<L>>());
+    });
+    return found;
+  }
+
+  Pool<FrameT> frames_;
+  std::map<std::int64_t, Handle<FrameT>> by_time_;
+  typename Types::CapturePools captures_;
+  Pool<Feature> features_;
+  typename detail::FactorPools<FactorKinds>::type factors_;
+  typename detail::LandmarkPools<Space, LandmarkKinds>::type landmarks_;
+  typename Types::SensorNodes sensors_;
+  std::vector<Event> events_;
+  std::uint64_t next_serial_ = 0;
+  bool prune_ = false;
+};
+
+// --- check() -------------------------------------------------------------------------------------
+
+namespace detail {
+inline std::string describe(const NodeRef& r) {
+  static constexpr const char* kNames[] = {"frame", "capture", "feature", "factor", "landmark", "sensor"};
+  return std::string(kNames[static_cast<int>(r.kind)]) + "[" + std::to_string(r.type) + "]#" + std::to_string(r.index) +
+         "/" + std::to_string(r.generation);
+}
+}  // namespace detail
+
+template <class C>
+CheckReport Tree<C>::check() const {
+  CheckReport report;
+  auto fail = [&](std::string what) { report.problems.push_back(std::move(what)); };
+  auto& self = const_cast<Tree&>(*this);
+  // Expected block uses, recomputed from the factors.
+  std::map<std::tuple<NodeKind, std::uint16_t, std::uint32_t, std::uint32_t, std::size_t>, std::uint32_t> uses;
+  auto blockKey = [](const NodeRef& o, std::size_t k) { return std::make_tuple(o.kind, o.type, o.index, o.generation, k); };
+
+  // Trajectory: frames ↔ time index, frames ↔ captures, captures ↔ features.
+  std::size_t indexed = 0;
+  for (const auto& [ns, h] : by_time_) {
+    const FrameT* f = frame(h);
+    if (!f) { fail("time index holds a removed frame at " + std::to_string(ns) + " ns"); continue; }
+    if (f->t.ns() != ns) fail("frame " + detail::describe(ref(h)) + " is indexed at the wrong time");
+    ++indexed;
+  }
+  if (indexed != frames_.size()) fail("time index and frame pool disagree on the number of frames");
+  frames_.forEach([&](Handle<FrameT> h, const FrameT& f) {
+    for (const NodeRef& c : f.captures) {
+      bool back = false;
+      if (!withCapture(c, [&](const auto& cap) { back = cap.frame == h; }))
+        fail(detail::describe(ref(h)) + " lists missing " + detail::describe(c));
+      else if (!back)
+        fail(detail::describe(c) + " does not point back to " + detail::describe(ref(h)));
+    }
+  });
+  [&]<std::size_t... S>(std::index_sequence<S...>) {
+    (std::get<S>(captures_).forEach([&](Handle<CaptureT<S>> h, const CaptureT<S>& c) {
+      const NodeRef me = ref(h);
+      const FrameT* f = frame(c.frame);
+      if (!f) fail(detail::describe(me) + " hangs from a missing frame");
+      else if (std::count(f->captures.begin(), f->captures.end(), me) != 1)
+        fail(detail::describe(me) + " is not listed once by its frame");
+      for (const Handle<Feature>& ft : c.features) {
+        const Feature* feat = feature(ft);
+        if (!feat) fail(detail::describe(me) + " lists a missing feature");
+        else if (!(feat->capture == me)) fail("feature " + detail::describe(ref(ft)) + " does not point back to " + detail::describe(me));
+      }
+    }), ...);
+  }(std::make_index_sequence<kSensors>{});
+  features_.forEach([&](Handle<Feature> h, const Feature& ft) {
+    bool listed = false;
+    if (!withCapture(ft.capture, [&](const auto& c) { listed = std::count(c.features.begin(), c.features.end(), h) == 1; }))
+      fail(detail::describe(ref(h)) + " hangs from a missing capture");
+    else if (!listed)
+      fail(detail::describe(ref(h)) + " is not listed once by its capture");
+    for (const NodeRef& f : ft.factors) {
+      bool back = false;
+      if (!visitFactor(f, [&](const auto& n) { back = n.feature == h; })) fail(detail::describe(ref(h)) + " lists missing " + detail::describe(f));
+      else if (!back) fail(detail::describe(f) + " does not point back to its feature");
+    }
+  });
+
+  // Factors: feature back-link, places, constrained-by back-links.
+  [&]<std::size_t... K>(std::index_sequence<K...>) {
+    (std::get<K>(factors_).forEach([&](auto h, const auto& n) {
+      const NodeRef me = ref(h);
+      const Feature* ft = feature(n.feature);
+      if (!ft) fail(detail::describe(me) + " hangs from a missing feature");
+      else if (std::count(ft->factors.begin(), ft->factors.end(), me) != 1) fail(detail::describe(me) + " is not listed once by its feature");
+      for (std::size_t p = 0; p < n.owner.size(); ++p) {
+        bool found = false;
+        self.visitBlockSlot(n.owner[p], n.key[p], [&](const auto& block, const std::uint32_t&, const std::uint64_t& serial) {
+          found = true;
+          if (block.data() != n.data[p]) fail(detail::describe(me) + " place " + std::to_string(p) + " points at another block than its node's");
+          if (serial == 0 || serial != n.serial[p]) fail(detail::describe(me) + " place " + std::to_string(p) + " uses an inactive or re-activated block");
+        });
+        if (!found) fail(detail::describe(me) + " place " + std::to_string(p) + " names missing " + detail::describe(n.owner[p]));
+        ++uses[blockKey(n.owner[p], n.key[p])];
+        bool listed = false;
+        self.withConstrainedBy(n.owner[p], [&](std::vector<NodeRef>& by) { listed = std::count(by.begin(), by.end(), me) == 1; });
+        if (!listed) fail(detail::describe(n.owner[p]) + " does not list " + detail::describe(me) + " once as constraining it");
+      }
+    }), ...);
+  }(std::make_index_sequence<kNumFactorKinds>{});
+
+  // Every constrained-by entry is a live factor that names the node; every block's use count.
+  auto checkNode = [&](const NodeRef& node, const auto& blocks, const std::vector<NodeRef>& by) {
+    for (const NodeRef& f : by) {
+      bool names = false;
+      if (!visitFactor(f, [&](const auto& n) { names = std::find(n.owner.begin(), n.owner.end(), node) != n.owner.end(); }))
+        fail(detail::describe(node) + " is constrained by missing " + detail::describe(f));
+      else if (!names)
+        fail(detail::describe(node) + " lists " + detail::describe(f) + " which does not constrain it");
+    }
+    for (std::size_t k = 0; k < blocks.uses.size(); ++k) {
+      const auto it = uses.find(blockKey(node, k));
+      const std::uint32_t expected = it == uses.end() ? 0u : it->second;
+      if (blocks.uses[k] != expected)
+        fail(detail::describe(node) + " block " + std::to_string(k) + " counts " + std::to_string(blocks.uses[k]) + " uses, factors say " + std::to_string(expected));
+      if ((blocks.uses[k] > 0) != (blocks.serial[k] != 0)) fail(detail::describe(node) + " block " + std::to_string(k) + " active flag and serial disagree");
+    }
+  };
+  frames_.forEach([&](Handle<FrameT> h, const FrameT& f) { checkNode(ref(h), f.blocks, f.constrained_by); });
+  [&]<std::size_t... S>(std::index_sequence<S...>) {
+    (std::get<S>(captures_).forEach([&](Handle<CaptureT<S>> h, const CaptureT<S>& c) { checkNode(ref(h), c.blocks, c.constrained_by); }), ...);
+    (checkNode(sensorRef(S), std::get<S>(sensors_).blocks, std::get<S>(sensors_).constrained_by), ...);
+  }(std::make_index_sequence<kSensors>{});
+  [&]<std::size_t... L>(std::index_sequence<L...>) {
+    (std::get<L>(landmarks_).forEach([&](auto h, const auto& n) { checkNode(ref(h), n.blocks, n.constrained_by); }), ...);
+  }(std::make_index_sequence<kNumLandmarkKinds>{});
+  return report;
+}
+
+}  // namespace wolfpack::tree
