@@ -79,6 +79,8 @@ include(cmake/WolfpackWarnings.cmake)
 # Cross-builds for the Cortex-M4F (wolfpack_add_firmware_test, usable from tests/ too).
 include(cmake/WolfpackFirmware.cmake)
 
+add_subdirectory(plugins)
+
 if(WOLFPACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

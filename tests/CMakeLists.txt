@@ -25,6 +25,18 @@ foreach(area meta lie state params motion io tree problem solver)
   endif()
 endforeach()
 
+# Each plugin's own tests (plugins/CMakeLists.txt): plugins/<name>/tests/*.cpp → plugin_<name>_tests.
+get_property(_plugins GLOBAL PROPERTY WOLFPACK_PLUGINS)
+foreach(_plugin IN LISTS _plugins)
+  file(GLOB _plugin_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/${_plugin}/tests/*.cpp)
+  if(_plugin_tests)
+    # The shared checker's autodiff half (ceres::Jet) and the JSON readers: the core's optional targets.
+    wolfpack_add_test(plugin_${_plugin}_tests SOURCES ${_plugin_tests}
+                      LIBS wolfpack::plugin_${_plugin} $<TARGET_NAME_IF_EXISTS:wolfpack::ceres>
+                           $<TARGET_NAME_IF_EXISTS:wolfpack::json>)
+  endif()
+endforeach()
+
 # Infrastructure checks: every public header compiles alone; the installed package works for a consumer.
 if(WOLFPACK_CHECK_HEADERS)
   add_subdirectory(headers)

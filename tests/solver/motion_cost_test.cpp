@@ -68,7 +68,7 @@ TEMPLATE_LIST_TEST_CASE("solver: motion cost function, GradientChecker and ambie
   using Adapter = cb::MotionFactorCost<Model>;
   using Cost = cb::MotionCostFunction<Model>;
   using Layout = cb::StateBlocks<typename Model::State>;
-  using Blocks = BlockSet<typename Adapter::Blocks>;
+  using Blocks = BlockSet<typename Adapter::Groups>;
   constexpr int kR = Factor::kResidualDim;
   constexpr std::size_t kS = meta::Size<typename Layout::Blocks>;  // blocks per state
   constexpr std::size_t kN = Blocks::kNumBlocks;
@@ -123,7 +123,7 @@ TEMPLATE_LIST_TEST_CASE("solver: motion cost function, GradientChecker and ambie
 
   // J_r_xk · PlusJacobian(xk) = the factor's tangent Jacobian columns for block k.
   std::size_t k_block = 0;
-  meta::forEach<typename Adapter::Blocks>([&](auto t) {
+  meta::forEach<typename Adapter::Groups>([&](auto t) {
     using G = typename decltype(t)::type;
     const std::size_t k = k_block++;
     Eigen::MatrixXd J_tau;
@@ -169,11 +169,11 @@ TEMPLATE_LIST_TEST_CASE("solver: motion cost function, GradientChecker and ambie
   }
   // …and with Ceres's own EigenQuaternionManifold on the SO3 blocks (a different tangent: the
   // ambient Jacobian is a true derivative, so it is right under any on-manifold Plus).
-  if constexpr (meta::Contains<lie::SO3d, typename Adapter::Blocks>) {
+  if constexpr (meta::Contains<lie::SO3d, typename Adapter::Groups>) {
     const ceres::EigenQuaternionManifold eigen_quaternion;
     std::vector<const ceres::Manifold*> theirs = manifolds;
     std::size_t k = 0;
-    meta::forEach<typename Adapter::Blocks>([&](auto t) {
+    meta::forEach<typename Adapter::Groups>([&](auto t) {
       if (std::is_same_v<typename decltype(t)::type, lie::SO3d>) theirs[k] = &eigen_quaternion;
       ++k;
     });

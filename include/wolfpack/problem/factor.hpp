@@ -106,6 +106,27 @@ struct FrameCountImpl<meta::TypeList<Ps...>> {
 };
 }  // namespace detail
 
+namespace detail {
+template <class Place>
+struct FrameKeyOfPlace {
+  using type = meta::TypeList<>;
+};
+template <class K, std::size_t I>
+struct FrameKeyOfPlace<FrameBlock<K, I>> {
+  using type = meta::TypeList<K>;
+};
+template <class List>
+struct FrameKeysImpl;
+template <class... Ps>
+struct FrameKeysImpl<meta::TypeList<Ps...>> {
+  using type = meta::Unique<meta::Concat<meta::TypeList<>, typename FrameKeyOfPlace<Ps>::type...>>;
+};
+}  // namespace detail
+
+/// The frame keys a factor uses (its FrameBlock places' keys, each once, in order).
+template <class Factor>
+using FactorFrameKeys = typename detail::FrameKeysImpl<typename Factor::Blocks>::type;
+
 /// How many frames a factor links (1 + the largest frame index of its places; 0 if none).
 template <class Factor>
 inline constexpr std::size_t kFactorFrames = detail::FrameCountImpl<typename Factor::Blocks>::value;

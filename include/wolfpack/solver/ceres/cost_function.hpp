@@ -8,7 +8,7 @@
 // Sizes, block groups and the conversion are compile-time; Evaluate allocates nothing.
 //
 // A factor (the concept `TangentFactor`) describes its blocks and fills tangent Jacobians:
-//   struct MyFactor : ceres_backend::FactorBlocks<3, lie::R2d, lie::SO2d> {   // kResidualDim, Blocks
+//   struct MyFactor : FactorTypes<3, lie::R2d, lie::SO2d> {   // kResidualDim, Groups (problem/factor.hpp)
 //     bool operator()(const lie::Map<const lie::R2d>& p, const lie::Map<const lie::SO2d>& R,
 //                     Residual& r, Jacobian<lie::R2d>* J_r_p, Jacobian<lie::SO2d>* J_r_R) const;
 //   };
@@ -30,12 +30,13 @@
 //    completely (every entry), the adapter copies them.
 //  * Ceres's jacobians[k] may be null for a constant block even when others are requested: the
 //    factor gets a null pointer for that block and must not compute it.
-//  * CostFunction<F, G…> with a Factor that also declares Blocks must list the same groups, in order.
+//  * CostFunction<F, G…> with a Factor that also declares Groups must list the same groups, in order.
 #pragma once
 
 #include <wolfpack/solver/ceres/ambient.hpp>
 
 #include <wolfpack/lie/map.hpp>
+#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/meta/type_list.hpp>
 
 #include <ceres/sized_cost_function.h>
@@ -49,24 +50,10 @@
 
 namespace wolfpack::ceres_backend {
 
-/// The vocabulary of a factor over blocks of groups G...: derive from it (or repeat its members).
+/// The vocabulary of a factor over blocks of groups G... (problem/factor.hpp): derive from it.
 template <int ResidualDim, class... G>
-struct FactorBlocks {
-  static_assert(ResidualDim > 0, "wolfpack::ceres_backend::FactorBlocks<ResidualDim, G...>: ResidualDim must be > 0");
-  static_assert((detail::CheckDoubleGroup<G>::value && ...));
-  static constexpr int kResidualDim = ResidualDim;
-  using Blocks = meta::TypeList<G...>;
-  using Residual = Eigen::Matrix<double, kResidualDim, 1>;
-  template <class Gk>
-  using Jacobian = Eigen::Matrix<double, kResidualDim, Gk::kTangentDim>;
-};
-
-/// What CostFunction<Factor, G...> calls: factor(Map<const G>..., Residual&, Jacobian<G>*...) → bool.
-template <class Factor, class... G>
-concept TangentFactor = requires { Factor::kResidualDim; } &&
-                        std::is_invocable_r_v<bool, const Factor&, const lie::Map<const G>&...,
-                                              typename FactorBlocks<Factor::kResidualDim, G...>::Residual&,
-                                              typename FactorBlocks<Factor::kResidualDim, G...>::template Jacobian<G>*...>;
+using FactorBlocks = FactorTypes<ResidualDim, G...>;
+using wolfpack::TangentFactor;
 
 namespace detail {
 template <class Factor, class... G>
@@ -80,21 +67,21 @@ struct CheckTangentFactor {
 };
 
 template <class Factor, class List>
-inline constexpr bool kBlocksMatch = true;  // Factor declares no Blocks: nothing to compare
+inline constexpr bool kGroupsMatch = true;  // Factor declares no Groups: nothing to compare
 template <class Factor, class List>
-  requires requires { typename Factor::Blocks; }
-inline constexpr bool kBlocksMatch<Factor, List> = std::is_same_v<typename Factor::Blocks, List>;
+  requires requires { typename Factor::Groups; }
+inline constexpr bool kGroupsMatch<Factor, List> = std::is_same_v<typename Factor::Groups, List>;
 
 template <class Factor, class List>
-struct CostFunctionOfImpl;  // an error here means Factor::Blocks is not a meta::TypeList
+struct CostFunctionOfImpl;  // an error here means Factor::Groups is not a meta::TypeList
 }  // namespace detail
 
 template <class Factor, class... G>
 class CostFunction final : public ::ceres::SizedCostFunction<Factor::kResidualDim, G::kAmbientDim...> {
   static_assert(sizeof...(G) > 0, "wolfpack::ceres_backend::CostFunction<Factor, G...>: list at least one block group");
   static_assert(detail::CheckTangentFactor<Factor, G...>::value);
-  static_assert(detail::kBlocksMatch<Factor, meta::TypeList<G...>>,
-                "wolfpack::ceres_backend::CostFunction<Factor, G...>: G... differs from Factor::Blocks; use "
+  static_assert(detail::kGroupsMatch<Factor, meta::TypeList<G...>>,
+                "wolfpack::ceres_backend::CostFunction<Factor, G...>: G... differs from Factor::Groups; use "
                 "CostFunctionOf<Factor> or list the same groups in the same order");
 
  public:
@@ -136,8 +123,8 @@ struct CostFunctionOfImpl<Factor, meta::TypeList<G...>> {
 };
 }  // namespace detail
 
-/// CostFunction<Factor, G...> with G... = Factor::Blocks.
+/// CostFunction<Factor, G...> with G... = Factor::Groups.
 template <class Factor>
-using CostFunctionOf = typename detail::CostFunctionOfImpl<Factor, typename Factor::Blocks>::type;
+using CostFunctionOf = typename detail::CostFunctionOfImpl<Factor, typename Factor::Groups>::type;
 
 }  // namespace wolfpack::ceres_backend
