@@ -14,3 +14,9 @@ foreach(_case ${_cf_cases})
                    -P ${PROJECT_SOURCE_DIR}/cmake/run_compile_fail.cmake)
   set_tests_properties("problem: compile-fail ${_name}" PROPERTIES LABELS compile-fail)
 endforeach()
+
+# The whole Problem with the test plugins and the Ceres back-end.
+if(TARGET wolfpack::ceres)
+  wolfpack_add_test(problem_solve_tests SOURCES problem_test.cpp
+                    LIBS wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_range_bearing wolfpack::plugin_absolute)
+endif()

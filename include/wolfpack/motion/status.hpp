@@ -27,6 +27,7 @@ enum class Status : std::uint8_t {
   kBufferFull,   // buffer capacity reached
   kNotStarted,   // no origin yet: call reset(t, calib) first
   kOutOfRange,   // a query or split time outside the buffered interval
+  kBadCovariance,  // a measurement covariance that is not symmetric positive definite
 };
 
 constexpr std::string_view describe(Status s) {
@@ -39,6 +40,7 @@ constexpr std::string_view describe(Status s) {
     case Status::kBufferFull: return "sample refused: motion buffer is full";
     case Status::kNotStarted: return "refused: no origin, call reset() first";
     case Status::kOutOfRange: return "refused: time outside the buffered interval";
+    case Status::kBadCovariance: return "measurement refused: covariance not symmetric positive definite";
   }
   return "unknown status";
 }

@@ -28,11 +28,13 @@
 #include <wolfpack/lie/map.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
 #include <wolfpack/meta/type_list.hpp>
+#include <wolfpack/motion/detail/fixed_size.hpp>
 #include <wolfpack/state/state_key.hpp>
 
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <optional>
 #include <type_traits>
 
 namespace wolfpack {
@@ -126,6 +128,15 @@ struct FrameKeysImpl<meta::TypeList<Ps...>> {
 /// The frame keys a factor uses (its FrameBlock places' keys, each once, in order).
 template <class Factor>
 using FactorFrameKeys = typename detail::FrameKeysImpl<typename Factor::Blocks>::type;
+
+/// W with Wᵀ W = Σ⁻¹ (W = L⁻¹, lower triangular, Σ = L Lᵀ): a factor's square-root information;
+/// empty when Σ is not positive definite. Reads the lower triangle of Σ only.
+template <int N>
+std::optional<Eigen::Matrix<double, N, N>> sqrtInformation(const Eigen::Matrix<double, N, N>& cov) {
+  Eigen::Matrix<double, N, N> W;
+  if (!motion::detail::lowerSqrtInformation(cov, W)) return std::nullopt;
+  return W;
+}
 
 /// How many frames a factor links (1 + the largest frame index of its places; 0 if none).
 template <class Factor>

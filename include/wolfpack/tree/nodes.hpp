@@ -110,7 +110,7 @@ struct Frame {
 /// What a motion capture shows when printed: its buffer, delta and calibration.
 struct MotionSummary {
   std::size_t buffer_size = 0;
-  Eigen::VectorXd delta;  // the delta's coefficients
+  Eigen::VectorXd delta;  // the delta as a tangent vector, Δ ⊖ identity
   Eigen::VectorXd calib;  // c̄, the calibration the buffer was integrated with
   bool present() const { return delta.size() > 0; }
 };

@@ -36,7 +36,6 @@
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/lie/so2.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
-#include <wolfpack/motion/detail/fixed_size.hpp>
 #include <wolfpack/plugins/range_bearing/point_landmark.hpp>
 #include <wolfpack/problem/factor.hpp>
 #include <wolfpack/state/space.hpp>
@@ -144,14 +143,8 @@ inline Eigen::Vector2d landmarkFromObservation(const lie::R2d& p, const lie::SO2
   return p.coeffs() + o.act(ps.coeffs() + os.act(l_s));
 }
 
-/// W with Wᵀ W = Σ⁻¹ (W = L⁻¹, lower triangular, Σ = L Lᵀ); empty when Σ is not positive definite.
-/// Reads the lower triangle of Σ only.
-template <int N>
-std::optional<Eigen::Matrix<double, N, N>> sqrtInformation(const Eigen::Matrix<double, N, N>& cov) {
-  Eigen::Matrix<double, N, N> W;
-  if (!motion::detail::lowerSqrtInformation(cov, W)) return std::nullopt;
-  return W;
-}
+/// W with Wᵀ W = Σ⁻¹ (problem/factor.hpp).
+using wolfpack::sqrtInformation;
 
 }  // namespace range_bearing
 

@@ -1,0 +1,144 @@
+// wolfpack/problem/processors/absolute_processor.hpp — the simple processor of absolute
+// measurements (a pose or position fix, a GNSS fix): one factor on the keyframe of each datum.
+//
+// What: AbsoluteProcessor<"name", Policy> joins each measurement to the keyframe within its time
+// tolerance. With no keyframe there: if it votes (Params::vote: on every datum, or when the last
+// keyframe is older than max_time_span) it asks for one; otherwise the datum waits (up to
+// kPending of them) for another processor's keyframe within min(own, other) tolerance, and one
+// that can no longer be joined (older than the newest keyframe by more than the tolerance) is
+// dropped and counted as late.
+// The plugin's Policy provides:
+//   using Measurement; using Factor;               // the datum; its factor (problem/factor.hpp)
+//   static std::optional<Factor> factor(const Measurement&);   // nullopt: covariance not SPD
+//   static Eigen::VectorXd vector(const Measurement&);  static Eigen::MatrixXd covariance(const Measurement&);
+//
+// Minimal use: plugins/absolute (AbsolutePoseProcessor), plugins/gnss.
+//
+// Invariants: one capture, one feature and one factor per joined datum; nothing is joined twice.
+#pragma once
+
+#include <wolfpack/meta/fixed_string.hpp>
+#include <wolfpack/meta/type_list.hpp>
+#include <wolfpack/motion/status.hpp>
+#include <wolfpack/problem/factor.hpp>
+#include <wolfpack/problem/processors/motion_processor.hpp>
+#include <wolfpack/state/time_stamp.hpp>
+#include <wolfpack/tree/nodes.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+namespace wolfpack {
+
+template <meta::FixedString Name, class Policy, std::size_t kPending = 16>
+class AbsoluteProcessor {
+ public:
+  static constexpr meta::FixedString kName = Name;
+  using Measurement = typename Policy::Measurement;
+  using Factor = typename Policy::Factor;
+  using FrameKeys = FactorFrameKeys<Factor>;
+  using Factors = meta::TypeList<Factor>;
+  using Landmarks = meta::TypeList<>;
+
+  struct Params {
+    double time_tolerance = 0.005;  // [s]
+    KeyframeVote vote{.enabled = false, .max_time_span = 0.0};
+    tree::Loss loss{};
+  };
+  AbsoluteProcessor() : AbsoluteProcessor(Params{}) {}
+  explicit AbsoluteProcessor(const Params& p) : params_(p) {}
+  const Params& params() const { return params_; }
+  const ProcessorStats& stats() const { return stats_; }
+  Duration timeTolerance() const { return Duration::fromSeconds(params_.time_tolerance); }
+
+  template <class Ctx>
+  motion::Status process(Ctx& ctx, TimeStamp t, const Measurement& m) {
+    if (!Policy::vector(m).allFinite() || !Policy::covariance(m).allFinite()) {
+      ++stats_.refused;
+      return motion::Status::kNonFinite;
+    }
+    if (!Policy::factor(m)) {
+      ++stats_.refused;
+      return motion::Status::kBadCovariance;
+    }
+    ++stats_.processed;
+    auto& tree = ctx.tree();
+    auto kf = tree.frameNear(t, timeTolerance());
+    if (!kf && wantsKeyframe(ctx, t)) {
+      ++stats_.keyframes_voted;
+      kf = ctx.createKeyframe(t, timeTolerance());
+    }
+    if (kf) {
+      join(ctx, kf, t, m);
+      return motion::Status::kOk;
+    }
+    dropLate(ctx);
+    if (count_ == kPending) {  // the oldest waiting datum gives way
+      std::copy(pending_.begin() + 1, pending_.end(), pending_.begin());
+      --count_;
+      ++stats_.late;
+    }
+    pending_[count_++] = Pending{t, m};
+    return motion::Status::kOk;
+  }
+
+  template <class Ctx>
+  void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance) {
+    const Duration tol = std::min(timeTolerance(), other_tolerance);
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < count_; ++i) {
+      if (abs(pending_[i].t - t) <= tol) {
+        ++stats_.keyframes_joined;
+        join(ctx, frame.as<typename Ctx::FrameT>(), pending_[i].t, pending_[i].m);
+      } else {
+        pending_[kept++] = pending_[i];
+      }
+    }
+    count_ = kept;
+  }
+
+ private:
+  struct Pending {
+    TimeStamp t;
+    Measurement m;
+  };
+
+  template <class Ctx>
+  bool wantsKeyframe(Ctx& ctx, TimeStamp t) const {
+    if (!params_.vote.enabled) return false;
+    if (params_.vote.max_time_span <= 0) return true;
+    const auto* last = ctx.tree().frame(ctx.tree().lastFrame());
+    return !last || (t - last->t).seconds() >= params_.vote.max_time_span;
+  }
+
+  template <class Ctx>
+  void dropLate(Ctx& ctx) {
+    const auto* last = ctx.tree().frame(ctx.tree().lastFrame());
+    if (!last) return;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < count_; ++i) {
+      if (pending_[i].t + timeTolerance() < last->t && !ctx.tree().frameNear(pending_[i].t, timeTolerance()))
+        ++stats_.late;
+      else
+        pending_[kept++] = pending_[i];
+    }
+    count_ = kept;
+  }
+
+  template <class Ctx>
+  void join(Ctx& ctx, tree::Handle<typename Ctx::FrameT> kf, TimeStamp t, const Measurement& m) {
+    auto& tree = ctx.tree();
+    const auto cap = tree.template addCapture<Ctx::kSensor>(kf, t);
+    const auto feat = tree.addFeature(Ctx::TreeT::ref(cap), Policy::vector(m), Policy::covariance(m));
+    tree.template addFactor<Ctx::kSensor>(feat, *Policy::factor(m), {.frames = {kf}}, params_.loss);
+  }
+
+  Params params_;
+  std::array<Pending, kPending> pending_{};
+  std::size_t count_ = 0;
+  ProcessorStats stats_;
+};
+
+}  // namespace wolfpack

@@ -1,0 +1,343 @@
+// wolfpack/problem/processors/motion_processor.hpp — the paper's motion processor: drives a
+// motion::Preintegrator between keyframes and emits one motion factor per keyframe.
+//
+// What: MotionProcessor<"name", Model, Capacity> works for every motion model (IMU, odometry 2D/3D,
+// differential drive): the model supplies f, g, ∘, ⊞ and the processor does the rest, as WOLF's
+// ProcessorMotion does:
+//   * origin — the keyframe its buffer starts at, with the origin capture that owns the dynamic
+//     calibration block of that keyframe (IMU bias); last — the buffer's newest sample;
+//   * keyframe vote (Params::vote): time span, buffer length, distance, angle (each 0 = off);
+//     when it votes it asks the Problem for a keyframe at the newest sample, then closes the buffer
+//     into a capture + feature + MotionFactorBlocks<Model> from origin to the new keyframe;
+//   * another processor's keyframe (keyframeCreated) inside the buffer splits it there
+//     (Preintegrator::split); one within tolerance of the newest sample closes the whole buffer;
+//     one later than the newest sample waits until the data reaches it; one older than the origin
+//     cannot be joined any more (the frames between are already linked) and is counted as late;
+//   * initialGuess/state: x_t = x_origin ⊞ Δ̄_origin,t, with x_origin read from the tree (the latest
+//     estimate), so state(t) answers at sensor rate;
+//   * after a solve, a calibration that moved by more than Params::reintegration_threshold
+//     re-integrates the buffer (Preintegrator::updateCalibration).
+//
+// Minimal use:
+//   using ImuProcessor = MotionProcessor<"imu_preintegrator", motion::Imu>;
+//   using Estimator = Problem<Space3d, Sensor<"imu", ImuSensor, ImuProcessor>, …>;
+//   est.process<"imu">(t, u);          // u: Model::Data (IMU: acc, gyro)
+//
+// Invariants: process() allocates nothing unless a keyframe is made; a refused sample (NaN, out of
+// order, duplicate, gap, full buffer) changes nothing and its motion::Status is returned.
+//
+// WARNING
+//  * The sensor policy must declare the calibration key: in DynamicKeys for a dynamic calibration
+//    (IMU bias: key::ImuBias), in StaticKeys for a static one (DiffDrive: key::Intrinsics<3>).
+//  * The buffer has a fixed Capacity: the processor votes for a keyframe before it is full.
+#pragma once
+
+#include <wolfpack/meta/fixed_string.hpp>
+#include <wolfpack/meta/type_list.hpp>
+#include <wolfpack/motion/motion_factor.hpp>
+#include <wolfpack/motion/preintegrator.hpp>
+#include <wolfpack/motion/status.hpp>
+#include <wolfpack/problem/motion_factor_blocks.hpp>
+#include <wolfpack/state/time_stamp.hpp>
+#include <wolfpack/tree/nodes.hpp>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+
+namespace wolfpack {
+
+/// When a processor votes for a keyframe (each criterion off at 0).
+struct KeyframeVote {
+  bool enabled = true;
+  double max_time_span = 1.0;         // [s] buffer duration
+  std::size_t max_buffer_length = 0;  // samples
+  double max_distance = 0.0;          // [m] translation of the delta
+  double max_angle = 0.0;             // [rad] rotation of the delta
+};
+
+/// What a processor counts (reported by examples and tests).
+struct ProcessorStats {
+  std::size_t processed = 0;          // data accepted
+  std::size_t refused = 0;            // data refused (status != kOk)
+  std::size_t keyframes_voted = 0;    // keyframes this processor asked for
+  std::size_t keyframes_joined = 0;   // others' keyframes this processor joined
+  std::size_t splits = 0;             // buffers split at another processor's keyframe
+  std::size_t late = 0;               // data or keyframes too old to be joined
+  std::size_t invalid_factors = 0;    // factors not made (e.g. singular covariance)
+};
+
+template <meta::FixedString Name, template <class> class ModelT, std::size_t Capacity = 1024>
+class MotionProcessor {
+ public:
+  static constexpr meta::FixedString kName = Name;
+  using Model = ModelT<double>;
+  using Preintegrator = motion::Preintegrator<ModelT, double, Capacity>;
+  using Data = typename Model::Data;
+  using State = typename Model::State;
+  using Calib = typename Model::Calib;
+  using Layout = StateBlocks<State>;
+  using Factor = MotionFactorBlocks<Model>;
+  using CalibKey = typename Factor::CalibKey;
+  using FrameKeys = typename Layout::Keys;
+  using Factors = meta::TypeList<Factor>;
+  using Landmarks = meta::TypeList<>;
+  static constexpr bool kDynamicCalib = Model::kCalibDim > 0 && Model::kDynamicCalib;
+  static constexpr bool kStaticCalib = Model::kCalibDim > 0 && !Model::kDynamicCalib;
+
+  struct Params {
+    Model model{};
+    motion::PreintegratorParams<Model> preintegrator{};
+    KeyframeVote vote{};
+    double time_tolerance = 0.0025;         // [s] half a sample period is a good choice
+    double reintegration_threshold = 1e-6;  // |Δc| that triggers a re-integration after a solve
+    tree::Loss loss{};
+  };
+
+  MotionProcessor() : MotionProcessor(Params{}) {}
+  explicit MotionProcessor(const Params& p)
+      : params_(p), pre_(p.model, p.preintegrator), scratch_(p.model, p.preintegrator) {}
+
+  const Params& params() const { return params_; }
+  const ProcessorStats& stats() const { return stats_; }
+  const Preintegrator& preintegrator() const { return pre_; }
+  tree::NodeRef origin() const { return origin_frame_; }
+  Duration timeTolerance() const { return Duration::fromSeconds(params_.time_tolerance); }
+
+  // --- the Problem's hooks ------------------------------------------------------------------
+  template <class Ctx>
+  motion::Status process(Ctx& ctx, TimeStamp t, const Data& u) {
+    if (origin_frame_.null()) [[unlikely]] {
+      const auto f = ctx.tree().frameAtOrBefore(t);
+      if (!f) return refuse(motion::Status::kNotStarted);
+      startAt(ctx, Ctx::TreeT::ref(f), ctx.tree().frame(f)->t);
+    }
+    if (pre_.size() == 0 && t == pre_.origin()) {  // the datum at the origin carries no motion
+      ++stats_.processed;
+      return motion::Status::kOk;
+    }
+    const motion::Status s = pre_.integrate(t, u);
+    if (s != motion::Status::kOk) return refuse(s);
+    ++stats_.processed;
+    while (pending_count_ > 0 && pending_[0].t <= pre_.last()) {
+      const Pending p = pending_[0];
+      std::copy(pending_.begin() + 1, pending_.begin() + pending_count_, pending_.begin());
+      --pending_count_;
+      if (ctx.tree().exists(p.frame)) closeAt(ctx, p.frame, p.t);
+    }
+    if (vote()) {
+      ++stats_.keyframes_voted;
+      const auto kf = ctx.createKeyframe(t, timeTolerance());
+      if (kf) closeAt(ctx, Ctx::TreeT::ref(kf), ctx.tree().frame(kf)->t);
+    }
+    return motion::Status::kOk;
+  }
+
+  template <class Ctx>
+  void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance) {
+    const Duration tol = std::min(timeTolerance(), other_tolerance);
+    if (origin_frame_.null()) {
+      startAt(ctx, frame, t);
+      return;
+    }
+    if (abs(t - pre_.origin()) <= tol) return;  // it is our origin
+    if (t < pre_.origin()) {
+      ++stats_.late;
+      return;
+    }
+    if (t > pre_.last() + timeTolerance()) {  // ahead of our data: split when the data gets there
+      if (pending_count_ < pending_.size()) {
+        pending_[pending_count_++] = Pending{t, frame};
+        std::sort(pending_.begin(), pending_.begin() + pending_count_, [](const Pending& a, const Pending& b) { return a.t < b.t; });
+      } else {
+        ++stats_.late;
+      }
+      return;
+    }
+    ++stats_.keyframes_joined;
+    closeAt(ctx, frame, t);
+  }
+
+  template <class Ctx>
+  bool initialGuess(Ctx& ctx, tree::NodeRef frame, TimeStamp t) {
+    State x;
+    if (!state(ctx, t, x)) return false;
+    auto* f = ctx.tree().frame(frame.as<typename Ctx::FrameT>());
+    if (!f) return false;
+    writeState(*f, x);
+    return true;
+  }
+
+  /// x_t = x_origin ⊞ Δ̄ at the last sample at or before t (the newest one for t beyond it).
+  template <class Ctx>
+  bool state(const Ctx& ctx, TimeStamp t, State& out) const {
+    const auto* f = origin_frame_.null() ? nullptr : ctx.tree().frame(origin_frame_.as<typename Ctx::FrameT>());
+    if (!f) return false;
+    const State x_origin = readState(*f);
+    if (t >= pre_.last()) {
+      out = pre_.state(x_origin);
+      return true;
+    }
+    return pre_.state(x_origin, t, out) == motion::Status::kOk;
+  }
+
+  template <class Ctx>
+  void solved(Ctx& ctx) {
+    if constexpr (Model::kCalibDim > 0) {
+      if (origin_frame_.null()) return;
+      static_cast<void>(pre_.updateCalibration(currentCalib(ctx), params_.reintegration_threshold));
+    } else {
+      static_cast<void>(ctx);
+    }
+  }
+
+ private:
+  struct Pending {
+    TimeStamp t;
+    tree::NodeRef frame;
+  };
+
+  motion::Status refuse(motion::Status s) {
+    ++stats_.refused;
+    return s;
+  }
+
+  bool vote() const {
+    const KeyframeVote& v = params_.vote;
+    if (pre_.size() + 1 >= Capacity) return true;  // never let the buffer overflow
+    if (!v.enabled) return false;
+    if (v.max_time_span > 0 && pre_.duration() >= v.max_time_span) return true;
+    if (v.max_buffer_length > 0 && pre_.size() >= v.max_buffer_length) return true;
+    if (v.max_distance > 0 || v.max_angle > 0) {
+      const auto& d = pre_.delta();
+      double dist;
+      if constexpr (requires { d.p(); })
+        dist = d.p().norm();
+      else
+        dist = d.p.norm();
+      if (v.max_distance > 0 && dist >= v.max_distance) return true;
+      if (v.max_angle > 0 && d.R.log().norm() >= v.max_angle) return true;
+    }
+    return false;
+  }
+
+  template <class FrameT>
+  static State readState(const FrameT& f) {
+    return [&]<class... K>(meta::TypeList<K...>*) {
+      return Layout::make(f.blocks.state.template get<K>().map()...);
+    }(static_cast<FrameKeys*>(nullptr));
+  }
+  template <class FrameT>
+  static void writeState(FrameT& f, const State& x) {
+    [&]<class... K>(meta::TypeList<K...>*) {
+      double* const blocks[] = {f.blocks.state.template get<K>().data()...};
+      Layout::store(x, blocks);
+    }(static_cast<FrameKeys*>(nullptr));
+  }
+
+  template <class Ctx>
+  auto* captureNode(Ctx& ctx, tree::NodeRef c) {
+    return ctx.tree().capture(c.as<typename Ctx::TreeT::template CaptureT<Ctx::kSensor>>());
+  }
+
+  // The calibration the next buffer starts with: the origin capture's (dynamic) or the sensor's (static).
+  template <class Ctx>
+  Calib currentCalib(Ctx& ctx) {
+    if constexpr (kDynamicCalib) {
+      if (auto* c = captureNode(ctx, origin_capture_)) return c->blocks.state.template get<CalibKey>().coeffs();
+      return pre_.calibration();
+    } else if constexpr (kStaticCalib) {
+      return ctx.tree().template sensor<Ctx::kSensor>().blocks.state.template get<CalibKey>().coeffs();
+    } else {
+      return Calib();
+    }
+  }
+
+  // Joins keyframe `frame` at t as the new origin: its capture holds the calibration block.
+  template <class Ctx>
+  void startAt(Ctx& ctx, tree::NodeRef frame, TimeStamp t) {
+    auto& tree = ctx.tree();
+    const auto cap = tree.template addCapture<Ctx::kSensor>(frame.as<typename Ctx::FrameT>(), t);
+    if (!cap) return;
+    Calib c = Calib();
+    if constexpr (kDynamicCalib) {
+      auto& block = tree.capture(cap)->blocks.state.template get<CalibKey>();
+      constexpr std::size_t k = meta::IndexOf<CalibKey, typename meta::At<Ctx::kSensor, typename Ctx::TreeT::Composition::Sensors>::Policy::DynamicKeys>;
+      static_cast<void>(ctx.sensorParams().dynamic_params[k].applyTo(block));  // first value, fixed, prior
+      c = block.coeffs();
+    } else if constexpr (kStaticCalib) {
+      c = currentCalib(ctx);
+    }
+    origin_frame_ = frame;
+    origin_capture_ = Ctx::TreeT::ref(cap);
+    pre_.reset(t, c);
+  }
+
+  // Ends the buffer at keyframe `frame` (t): split inside the buffer, else the whole buffer.
+  template <class Ctx>
+  void closeAt(Ctx& ctx, tree::NodeRef frame, TimeStamp t) {
+    if (frame == origin_frame_) return;
+    if (t <= pre_.origin()) {
+      ++stats_.late;
+      return;
+    }
+    const bool whole = t + timeTolerance() >= pre_.last();
+    if (whole) {
+      emit(ctx, frame, t, pre_.result());
+      pre_.reset(pre_.last(), pre_.calibration());
+    } else {
+      if (pre_.split(t, scratch_) != motion::Status::kOk) {
+        ++stats_.late;
+        return;
+      }
+      ++stats_.splits;
+      // The split shares the sample spanning t: x_origin ⊞ Δ(first part) is a better guess at t
+      // than the state at the sample before it, and the new keyframe is not in the solver yet.
+      if (auto* f = ctx.tree().frame(frame.as<typename Ctx::FrameT>()); f && frame.as<typename Ctx::FrameT>() == ctx.tree().lastFrame())
+        if (const auto* o = ctx.tree().frame(origin_frame_.as<typename Ctx::FrameT>())) writeState(*f, scratch_.state(readState(*o)));
+      emit(ctx, frame, t, scratch_.result());
+    }
+  }
+
+  template <class Ctx>
+  void emit(Ctx& ctx, tree::NodeRef frame, TimeStamp t, const motion::PreintegratedMotion<Model>& m) {
+    auto& tree = ctx.tree();
+    const auto cap = tree.template addCapture<Ctx::kSensor>(frame.as<typename Ctx::FrameT>(), t);
+    if (!cap) return;
+    auto* c = tree.capture(cap);
+    if constexpr (kDynamicCalib) {
+      auto& block = c->blocks.state.template get<CalibKey>();
+      block.setValue(typename std::remove_reference_t<decltype(block)>::Group(m.calib));
+      constexpr std::size_t k = meta::IndexOf<CalibKey, typename meta::At<Ctx::kSensor, typename Ctx::TreeT::Composition::Sensors>::Policy::DynamicKeys>;
+      block.setFixed(ctx.sensorParams().dynamic_params[k].fixed);
+    }
+    c->motion.buffer_size = pre_.size();
+    c->motion.delta = m.delta.minus(Model::Delta::identity());
+    c->motion.calib = m.calib;
+    const tree::NodeRef cap_ref = Ctx::TreeT::ref(cap);
+    const auto feat = tree.addFeature(cap_ref, m.delta.minus(Model::Delta::identity()), m.covariance);
+    const motion::MotionFactor<Model> mf(params_.model, m);
+    if (!mf.valid()) {
+      ++stats_.invalid_factors;
+    } else {
+      tree.template addFactor<Ctx::kSensor>(
+          feat, Factor(mf), {.frames = {origin_frame_.as<typename Ctx::FrameT>(), frame.as<typename Ctx::FrameT>()}, .captures = {origin_capture_, cap_ref}},
+          params_.loss);
+    }
+    origin_frame_ = frame;
+    origin_capture_ = cap_ref;
+  }
+
+  Params params_;
+  Preintegrator pre_;
+  Preintegrator scratch_;  // the first half of a split (a member: buffers are large)
+  tree::NodeRef origin_frame_;
+  tree::NodeRef origin_capture_;
+  std::array<Pending, 8> pending_{};
+  std::size_t pending_count_ = 0;
+  ProcessorStats stats_;
+};
+
+}  // namespace wolfpack

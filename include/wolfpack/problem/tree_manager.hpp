@@ -1,0 +1,148 @@
+// wolfpack/problem/tree_manager.hpp — policies that bound the tree: keep everything, a sliding
+// window of N keyframes, or a dual-rate window.
+//
+// What: a tree manager is a Problem part with `kIsTreeManager`, a `Params` struct and
+// `keyframeAdded(tree)`, called after every new keyframe has been broadcast and joined.
+//   KeepAll         removes nothing (the default).
+//   SlidingWindow   keeps the newest `window` keyframes; the new oldest keyframe is fixed
+//                   (`oldest: "fix"`) or given a prior at its current estimate with `prior_sigma`
+//                   per key (`oldest: "prior"`); landmarks left unconstrained are removed.
+//   DualRateWindow  keeps the newest `recent` keyframes dense and, older than those, one keyframe
+//                   in `rate`, up to `window` keyframes in all. Removing a keyframe removes the
+//                   motion factors on both sides of it (WOLF merges them into one; not done
+//                   yet), so the thinned part is held by its other factors (absolute fixes,
+//                   landmarks) and by the fix/prior on the oldest.
+// Memory stays bounded: removed nodes free pool slots that the next keyframe reuses.
+//
+// Invariants: after keyframeAdded, the tree holds at most `window` keyframes; the oldest one's
+// active blocks are fixed or carry a prior; tree.check() still holds.
+#pragma once
+
+#include <wolfpack/tree/tree.hpp>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <iterator>
+#include <vector>
+
+namespace wolfpack {
+
+template <class T>
+concept TreeManagerPolicy = requires { T::kIsTreeManager; };
+
+struct KeepAll {
+  static constexpr bool kIsTreeManager = true;
+  struct Params {};
+  explicit KeepAll(const Params& = {}) {}
+  template <class TreeT>
+  void keyframeAdded(TreeT&) {}
+};
+
+/// What the new oldest keyframe gets when the one before it leaves the window.
+enum class OldestPolicy : std::uint8_t { kFix, kPrior };
+
+namespace detail {
+struct WindowCommon {
+  // Fix, or put a prior at the current value on, every active block of the oldest keyframe.
+  template <class TreeT>
+  static void anchorOldest(TreeT& tree, OldestPolicy policy, double prior_sigma) {
+    const auto h = tree.firstFrame();
+    auto* f = tree.frame(h);
+    if (!f) return;
+    const tree::NodeRef ref = TreeT::ref(h);
+    f->blocks.forEach([&](auto k, auto, auto& block) {
+      if (f->blocks.uses[k.value] == 0) return;
+      if (policy == OldestPolicy::kFix) {
+        if (!block.fixed()) tree.setFixed(ref, k.value, true);
+      } else if (!block.hasPrior()) {
+        using Block = std::remove_reference_t<decltype(block)>;
+        const typename Block::Covariance cov = Block::Covariance::Identity() * (prior_sigma * prior_sigma);
+        tree.setBlock(ref, k.value, [&](auto& b) { static_cast<void>(b.setPrior(b.value(), cov)); },
+                      tree::Event::Type::kBlockPrior);
+      }
+    });
+  }
+  // Landmarks that no factor constrains any more.
+  template <class TreeT>
+  static void removeOrphanLandmarks(TreeT& tree) {
+    meta::forEach<typename TreeT::LandmarkKinds>([&](auto t) {
+      using L = typename decltype(t)::type;
+      std::vector<tree::NodeRef> orphans;
+      tree.template landmarks<L>().forEach([&](auto h, const auto& n) {
+        if (n.constrained_by.empty()) orphans.push_back(TreeT::ref(h));
+      });
+      for (const auto& r : orphans) tree.remove(r);
+    });
+  }
+};
+}  // namespace detail
+
+struct SlidingWindow {
+  static constexpr bool kIsTreeManager = true;
+  struct Params {
+    std::size_t window = 10;                   // keyframes kept (≥ 2)
+    OldestPolicy oldest = OldestPolicy::kFix;  // what the new oldest keyframe gets
+    double prior_sigma = 0.01;                 // per tangent coordinate, for kPrior
+    bool remove_orphan_landmarks = true;
+  };
+  SlidingWindow() = default;
+  explicit SlidingWindow(const Params& p) : params(p) {}
+
+  template <class TreeT>
+  void keyframeAdded(TreeT& tree) {
+    bool removed = false;
+    while (tree.numFrames() > (params.window < 2 ? 2 : params.window)) {
+      tree.remove(TreeT::ref(tree.firstFrame()));
+      removed = true;
+      ++removed_total;
+    }
+    if (removed && params.remove_orphan_landmarks) detail::WindowCommon::removeOrphanLandmarks(tree);
+    detail::WindowCommon::anchorOldest(tree, params.oldest, params.prior_sigma);
+  }
+
+  Params params{};
+  std::size_t removed_total = 0;
+};
+
+struct DualRateWindow {
+  static constexpr bool kIsTreeManager = true;
+  struct Params {
+    std::size_t window = 20;  // keyframes kept in all
+    std::size_t recent = 5;   // newest keyframes kept dense
+    std::size_t rate = 3;     // older than those: one keyframe in `rate` is kept
+    OldestPolicy oldest = OldestPolicy::kFix;
+    double prior_sigma = 0.01;
+    bool remove_orphan_landmarks = true;
+  };
+  DualRateWindow() = default;
+  explicit DualRateWindow(const Params& p) : params(p) {}
+
+  template <class TreeT>
+  void keyframeAdded(TreeT& tree) {
+    ++count_;
+    // The keyframe that just left the dense part is kept only every `rate`-th time.
+    const auto& traj = tree.trajectory();
+    if (params.rate > 1 && traj.size() > params.recent) {
+      auto it = std::prev(traj.end(), static_cast<std::ptrdiff_t>(params.recent + 1));
+      if (count_ % params.rate != 0 && it != traj.begin()) {
+        tree.remove(TreeT::ref(it->second));
+        ++removed_total;
+      }
+    }
+    while (tree.numFrames() > (params.window < 2 ? 2 : params.window)) {
+      tree.remove(TreeT::ref(tree.firstFrame()));
+      ++removed_total;
+    }
+    if (params.remove_orphan_landmarks) detail::WindowCommon::removeOrphanLandmarks(tree);
+    detail::WindowCommon::anchorOldest(tree, params.oldest, params.prior_sigma);
+  }
+
+  Params params{};
+  std::size_t removed_total = 0;
+
+ private:
+  std::size_t count_ = 0;
+};
+
+}  // namespace wolfpack

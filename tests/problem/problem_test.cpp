@@ -1,0 +1,142 @@
+// A whole Problem: processors, keyframe broadcast and join, buffer split, Ceres back-end.
+#include "problem/hello_world.hpp"
+
+#include <wolfpack/tree/tree_io.hpp>
+
+#include <sstream>
+
+#include "solver/catch_after_ceres.hpp"
+
+namespace wolfpack::test {
+namespace {
+
+using hello::Estimator;
+using hello::World;
+
+TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
+
+// Runs the hello world for `seconds`: odometry at 10 Hz, range-bearing at 1 Hz (offset 0.5 s, so
+// its captures wait for the odometry's keyframes or vote their own).
+void run(Estimator& est, const World& w, double seconds, std::mt19937* rng = nullptr) {
+  for (int k = 1; k <= static_cast<int>(seconds * 10); ++k) {
+    const double t0 = 0.1 * (k - 1), t1 = 0.1 * k;
+    REQUIRE(est.process<"odom">(at(t1), World::increment(t0, t1)) == motion::Status::kOk);
+    if (k % 10 == 0) {
+      const auto obs = w.observe(t1, rng, rng ? 0.01 : 0, rng ? 0.002 : 0);
+      REQUIRE(est.process<"rb">(at(t1), std::span<const RangeBearingObservation>(obs)) == motion::Status::kOk);
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("problem: hello world — odometry keyframes, range-bearing joins them, Ceres recovers the extrinsics") {
+  World w;
+  Estimator est(hello::params(/*estimate_extrinsics=*/true));
+  // A wrong initial guess of the sensor's position: the solve must find (0.2, 0).
+  est.tree().sensor<1>().blocks.state.get<key::ExtrinsicP>().setValue(lie::R2d(Eigen::Vector2d(0.35, -0.1)));
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());  // the first datum makes the first keyframe
+  run(est, w, 10.0);
+  INFO([&] { std::ostringstream s; tree::print(s, est.tree(), {.depth = 4}); return s.str(); }());
+  REQUIRE(est.tree().check().ok());
+  CHECK(est.tree().numFrames() == 11);  // t = 0 … 10
+  CHECK(est.tree().factors<RangeBearing2d>().size() > 20);
+  CHECK(est.processor<1>().landmarksCreated() == 5);
+  const SolveReport r = est.solve();
+  INFO(r.brief);
+  REQUIRE(r.solved);
+  CHECK(r.final_cost < 1e-12);
+  CHECK((est.tree().sensor<1>().blocks.state.get<key::ExtrinsicP>().coeffs() - Eigen::Vector2d(0.2, 0.0)).norm() < 1e-6);
+  for (const auto& [ns, h] : est.tree().trajectory()) {
+    const auto& f = *est.tree().frame(h);
+    const auto truth = World::pose(f.t.seconds());
+    CHECK((f.blocks.state.get<key::P>().coeffs() - truth.p).norm() < 1e-6);
+  }
+  // Landmarks are where the world has them.
+  est.tree().landmarks<PointLandmark2d>().forEach([&](auto, const auto& n) {
+    CHECK((n.blocks.state.template get<key::P>().coeffs() - w.landmarks[n.data.id]).norm() < 1e-6);
+  });
+  // state(t) between keyframes: last keyframe ⊞ the odometry since.
+  est.process<"odom">(at(10.05), World::increment(10.0, 10.05));
+  motion::Pose2<double> x;
+  REQUIRE(est.state(at(10.05), x));
+  CHECK((x.p - World::pose(10.05).p).norm() < 1e-6);
+}
+
+TEST_CASE("problem: a keyframe voted inside the odometry buffer splits it there") {
+  World w;
+  auto p = hello::params(false);
+  std::get<0>(p.processors).vote.max_time_span = 5.0;  // odometry would wait 5 s
+  std::get<1>(p.processors).min_tracked = 100;         // range-bearing votes at every capture
+  std::get<1>(p.processors).time_tolerance = 0.001;
+  Estimator est(p);
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  for (int k = 1; k <= 20; ++k) est.process<"odom">(at(0.1 * k), World::increment(0.1 * (k - 1), 0.1 * k));
+  // A range-bearing capture at 1.25 s (between odometry samples): its keyframe lands in the buffer.
+  const auto obs = w.observe(1.25);
+  REQUIRE(est.process<"rb">(at(1.25), std::span<const RangeBearingObservation>(obs)) == motion::Status::kOk);
+  CHECK(est.processor<0>().stats().splits == 1);
+  CHECK(est.processor<1>().stats().keyframes_voted == 1);
+  CHECK(est.tree().numFrames() == 2);
+  CHECK(est.tree().factors<Odom2dProcessor::Factor>().size() == 1);
+  REQUIRE(est.tree().check().ok());
+  // The motion factor covers exactly 0 → 1.25 s; the buffer now starts at 1.25 s.
+  CHECK(est.processor<0>().preintegrator().origin() == at(1.25));
+  const auto kf = est.tree().frameNear(at(1.25), Duration::fromSeconds(0.001));
+  REQUIRE(kf);
+  // The keyframe's initial guess came from the odometry: the true pose at 1.25 s (the split
+  // sample is shared at constant twist, which is exact on this constant-twist path).
+  CHECK((est.tree().frame(kf)->blocks.state.get<key::P>().coeffs() - World::pose(1.25).p).norm() < 1e-9);
+  motion::Pose2<double> x;
+  REQUIRE(est.state(at(2.0), x));
+  CHECK((x.p - World::pose(2.0).p).norm() < 1e-9);
+  const SolveReport r = est.solve();
+  CHECK(r.final_cost < 1e-12);
+}
+
+TEST_CASE("problem: captures that arrive late join the keyframe within tolerance, or are counted late") {
+  World w;
+  auto p = hello::params(false);
+  Estimator est(p);
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  for (int k = 1; k <= 15; ++k) est.process<"odom">(at(0.1 * k), World::increment(0.1 * (k - 1), 0.1 * k));
+  // Keyframes exist at 0 and 1 s. A range-bearing capture stamped 1.02 s arrives now: it joins 1 s.
+  auto obs = w.observe(1.02);
+  est.process<"rb">(at(1.02), std::span<const RangeBearingObservation>(obs));
+  CHECK(est.tree().factors<RangeBearing2d>().size() == obs.size());
+  // One stamped 0.5 s (no keyframe within 0.05 s, older than the newest keyframe): it waits, and
+  // the next keyframe (2 s) tells it it will never be joined.
+  obs = w.observe(0.5);
+  est.process<"rb">(at(0.5), std::span<const RangeBearingObservation>(obs));
+  for (int k = 16; k <= 21; ++k) est.process<"odom">(at(0.1 * k), World::increment(0.1 * (k - 1), 0.1 * k));
+  CHECK(est.processor<1>().stats().late == 1);
+  CHECK(est.tree().factors<RangeBearing2d>().size() == w.observe(1.02).size());
+  REQUIRE(est.tree().check().ok());
+}
+
+TEST_CASE("problem: bad data is refused with its status and changes nothing") {
+  Estimator est(hello::params(false));
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  REQUIRE(est.process<"odom">(at(0.1), Eigen::Vector3d(0.05, 0, 0)) == motion::Status::kOk);
+  CHECK(est.process<"odom">(at(0.2), Eigen::Vector3d(std::nan(""), 0, 0)) == motion::Status::kNonFinite);
+  CHECK(est.process<"odom">(at(0.05), Eigen::Vector3d(0.05, 0, 0)) == motion::Status::kOutOfOrder);
+  CHECK(est.process<"odom">(at(0.1), Eigen::Vector3d(0.05, 0, 0)) == motion::Status::kDuplicate);
+  CHECK(est.process<"odom">(at(5.0), Eigen::Vector3d(0.05, 0, 0)) == motion::Status::kGap);
+  CHECK(est.processor<0>().stats().refused == 4);
+  CHECK(est.processor<0>().preintegrator().size() == 1);
+  std::vector<RangeBearingObservation> bad(1);
+  bad[0].covariance = -Eigen::Matrix2d::Identity();
+  CHECK(est.process<"rb">(at(0.1), std::span<const RangeBearingObservation>(bad)) == motion::Status::kBadCovariance);
+  bad[0].range = std::numeric_limits<double>::infinity();
+  CHECK(est.process<"rb">(at(0.1), std::span<const RangeBearingObservation>(bad)) == motion::Status::kNonFinite);
+  PoseMeasurement<Space2d> m;
+  m.p = Eigen::Vector2d(std::nan(""), 0);
+  CHECK(est.process<"fix">(at(0.1), m) == motion::Status::kNonFinite);
+  CHECK(est.tree().numFrames() == 1);
+  CHECK(est.tree().check().ok());
+  motion::Pose2<double> x;
+  REQUIRE(est.state(at(0.1), x));
+  CHECK(x.p.x() == Approx(0.05));
+}
+
+}  // namespace wolfpack::test
