@@ -17,6 +17,14 @@ endforeach()
 
 # The whole Problem with the test plugins and the Ceres back-end.
 if(TARGET wolfpack::ceres)
-  wolfpack_add_test(problem_solve_tests SOURCES problem_test.cpp
-                    LIBS wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_range_bearing wolfpack::plugin_absolute)
+  wolfpack_add_test(problem_solve_tests SOURCES problem_test.cpp imu_bias_test.cpp
+                    LIBS wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_range_bearing wolfpack::plugin_absolute
+                         wolfpack::plugin_imu)
+endif()
+
+# Parameters from JSON (problem_json.hpp), read into the hello world's Problem type and run.
+if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
+  wolfpack_add_test(problem_json_tests SOURCES problem_json_test.cpp
+                    LIBS wolfpack::json wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_range_bearing
+                         wolfpack::plugin_absolute)
 endif()

@@ -1,0 +1,69 @@
+// IMU at rest with an absolute pose sensor: the Problem tracks the simulated bias to within the
+// uncertainty the solver reports for it.
+#include "problem/imu_pose.hpp"
+
+#include <wolfpack/tree/tree_io.hpp>
+
+#include <sstream>
+
+#include "solver/catch_after_ceres.hpp"
+
+namespace wolfpack::test {
+namespace {
+
+using E = imupose::Estimator<>;
+
+TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
+
+}  // namespace
+
+TEST_CASE("problem: IMU at rest + absolute pose tracks a known bias to within its reported sigma") {
+  imupose::AtRest imu;
+  E est(imupose::params<E>(0.5));
+  PoseMeasurement<Space3d> fix;  // the truth: at the origin, level
+  fix.covariance.diagonal() << 0.01 * 0.01, 0.01 * 0.01, 0.01 * 0.01, 0.002 * 0.002, 0.002 * 0.002, 0.002 * 0.002;
+  const int n = static_cast<int>(30.0 * imu.rate);
+  REQUIRE(est.process<"imu">(at(0.0), imu.sample()) == motion::Status::kOk);
+  for (int k = 1; k <= n; ++k) {
+    const TimeStamp t = TimeStamp::fromNanoseconds(std::int64_t{k} * 5'000'000);
+    REQUIRE(est.process<"imu">(t, imu.sample()) == motion::Status::kOk);
+    if (k % 20 == 0) REQUIRE(est.process<"pose">(t, fix) == motion::Status::kOk);  // 10 Hz
+  }
+  REQUIRE(est.tree().check().ok());
+  CHECK(est.tree().numFrames() == 61);
+  // Every keyframe but the first (t = 0; the first fix comes at 0.1 s) has its fix; the fixes
+  // between keyframes found none within tolerance and were dropped as late.
+  CHECK(est.tree().factors<AbsolutePose<Space3d>>().size() == 60);
+  CHECK(est.processorOf<"pose">().stats().late >= 240 - 16);
+  const SolveReport r = est.solve();
+  INFO(r.brief);
+  REQUIRE(r.solved);
+
+  // The bias block of the newest keyframe's IMU capture, and its marginal covariance.
+  const auto last = est.tree().lastFrame();
+  tree::NodeRef cap;
+  est.tree().captures<0>().forEach([&](auto h, const auto& c) {
+    if (c.frame == last && c.blocks.template active<key::ImuBias>()) cap = E::TreeT::ref(h);
+  });
+  REQUIRE_FALSE(cap.null());
+  const auto& bias = est.tree().capture(cap.as<E::TreeT::CaptureT<0>>())->blocks.state.get<key::ImuBias>();
+  Eigen::MatrixXd P;
+  REQUIRE(est.backend().covariance(est.tree(), cap, 0, P));
+  const Eigen::Matrix<double, 6, 1> err = bias.coeffs() - imu.bias;
+  const Eigen::Matrix<double, 6, 1> sigma = P.diagonal().cwiseSqrt();
+  INFO("bias error " << err.transpose() << "\nsigma      " << sigma.transpose());
+  for (int i = 0; i < 6; ++i) CHECK(std::abs(err[i]) < 3.0 * sigma[i]);
+  // And the uncertainty is informative: well below the bias itself on every axis.
+  CHECK((sigma.head<3>().array() < 0.01).all());   // m/s²; the acc bias is 0.02–0.05
+  CHECK((sigma.tail<3>().array() < 3e-4).all());   // rad/s; the gyro bias is 0.001–0.003
+
+  // state(t) at sensor rate after the solve: at rest, at the origin.
+  const TimeStamp t1 = TimeStamp::fromNanoseconds(std::int64_t{n + 1} * 5'000'000);
+  REQUIRE(est.process<"imu">(t1, imu.sample()) == motion::Status::kOk);
+  motion::NavState<double> x;
+  REQUIRE(est.state(t1, x));
+  CHECK(x.p().norm() < 0.05);
+  CHECK(x.v().norm() < 0.05);
+}
+
+}  // namespace wolfpack::test
