@@ -1,10 +1,11 @@
 # Every public header compiles alone (STYLE.md): one generated .cpp per header under include/wolfpack/,
 # globbed at configure time (CONFIGURE_DEPENDS: a new header re-runs the glob at the next build).
 # Each .cpp includes its header twice (the include guard works) and then checks the layer rules of
-# ARCHITECTURE.md §2 by the macros the forbidden libraries define: nlohmann-json only in params/,
-# Ceres only in solver/ceres/, no <iostream> in the embedded-safe layers (wolfpack_embedded_headers).
-# The dependency target is picked by path: params/ -> wolfpack::json, solver/ceres/ -> wolfpack::ceres,
-# the rest -> wolfpack::wolfpack. One object library per target; no precompiled header, on purpose.
+# ARCHITECTURE.md §2 by the macros the forbidden libraries define: nlohmann-json only in params/ and
+# in `*_json.hpp` headers (the JSON reader of a type, kept beside it: docs/json.md), Ceres only in
+# solver/ceres/, no <iostream> in the embedded-safe layers (wolfpack_embedded_headers).
+# The dependency target is picked by path: params/ and *_json.hpp -> wolfpack::json, solver/ceres/ ->
+# wolfpack::ceres, the rest -> wolfpack::wolfpack. One object library per target; no precompiled header, on purpose.
 # A failure is a build error naming the header's generated .cpp.
 
 set(_root "${PROJECT_SOURCE_DIR}/include")
@@ -18,7 +19,7 @@ set(_sources_json "")
 set(_sources_ceres "")
 foreach(_h IN LISTS _headers)
   file(RELATIVE_PATH _rel "${_root}" "${_h}")
-  if(_rel MATCHES "^wolfpack/params/")
+  if(_rel MATCHES "^wolfpack/params/" OR _rel MATCHES "_json\\.hpp$")
     set(_kind json)
     set(_target wolfpack::json)
   elseif(_rel MATCHES "^wolfpack/solver/ceres/")
@@ -36,7 +37,7 @@ foreach(_h IN LISTS _headers)
   string(APPEND _src "#include <${_rel}>\n#include <${_rel}>  // twice: the include guard holds\n")
   if(NOT _kind STREQUAL "json")
     string(APPEND _src "#if defined(NLOHMANN_JSON_VERSION_MAJOR)\n"
-      "#error \"${_rel} includes nlohmann-json: only params/ may (ARCHITECTURE.md section 2)\"\n#endif\n")
+      "#error \"${_rel} includes nlohmann-json: only params/ and *_json.hpp may (docs/json.md)\"\n#endif\n")
   endif()
   if(NOT _kind STREQUAL "ceres")
     string(APPEND _src "#if defined(CERES_VERSION_MAJOR) || defined(CERES_EXPORT) || defined(CERES_PUBLIC_INTERNAL_PORT_H_)\n"

@@ -13,7 +13,9 @@
 //     (keyframeCreated: they join it within min(own, other) tolerance, or split their buffer there),
 //     then the tree manager sees it (sliding window …);
 //   * solve() mirrors the tree's changes into the back-end, solves, writes the estimate back and
-//     tells the processors (a motion processor re-integrates when its calibration moved).
+//     tells the processors (a motion processor re-integrates when its calibration moved);
+//   * the constructor applies the sensors' parameter blocks and adds the initial map (params.map):
+//     each landmark of the kind its name gives, with its id, its blocks set by their BlockInit.
 //
 // Minimal use:
 //   using Estimator = Problem<Space2d, Sensor<"odom", OdomSensor, Odom2dProcessor>,
@@ -43,6 +45,9 @@
 #include <wolfpack/tree/tree.hpp>
 
 #include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <string_view>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -104,6 +109,17 @@ concept HasGuessHook = requires(P& p, Ctx& ctx, tree::NodeRef f, TimeStamp t) {
 };
 template <class P, class Ctx>
 concept HasSolvedHook = requires(P& p, Ctx& ctx) { p.solved(ctx); };
+
+// The index of the element of List whose kName is `name`, or Size<List> when none is.
+template <class List>
+std::size_t indexOfName(std::string_view name) {
+  std::size_t i = 0, found = meta::Size<List>;
+  meta::forEach<List>([&](auto t) {
+    if (found == meta::Size<List> && decltype(t)::type::kName == name) found = i;
+    ++i;
+  });
+  return found;
+}
 }  // namespace detail
 
 template <class Space, class... Parts>
@@ -189,6 +205,7 @@ class Problem {
         backend_(params.backend) {
     tree_.pruneEmptyParents(params.prune_empty_parents);
     applySensorParams(std::make_index_sequence<kNumSensors>{});
+    addInitialMap();
   }
   Problem(const Problem&) = delete;
   Problem& operator=(const Problem&) = delete;
@@ -275,6 +292,25 @@ class Problem {
   template <class BlockParamsList, class BlocksT>
   void applyBlockParams(tree::NodeRef, const BlockParamsList& list, BlocksT& blocks) {
     blocks.forEach([&](auto k, auto, auto& block) { list[k.value].applyTo(block); });
+  }
+
+  // params.map: throws std::invalid_argument for a kind that is not one of LandmarkKinds.
+  void addInitialMap() {
+    using Kinds = typename Composition::LandmarkKinds;
+    for (const InitialLandmark& lm : params_.map) {
+      const std::size_t kind = detail::indexOfName<Kinds>(lm.kind);
+      if (kind == meta::Size<Kinds>)
+        throw std::invalid_argument("wolfpack::Problem: params.map has a landmark of kind \"" + lm.kind +
+                                    "\", which no processor of this Problem creates");
+      meta::withIndex<meta::Size<Kinds>>(kind, [&](auto k) {
+        using L = meta::At<decltype(k)::value, Kinds>;
+        L data{};
+        if constexpr (requires { data.id = lm.id; }) data.id = lm.id;
+        tree_.landmark(tree_.addLandmark(std::move(data)))->blocks.forEach([&](auto b, auto, auto& block) {
+          if (b.value < lm.blocks.size()) static_cast<void>(lm.blocks[b.value].applyTo(block));
+        });
+      });
+    }
   }
 
   template <std::size_t P, class... Data>
