@@ -28,3 +28,16 @@ if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
                     LIBS wolfpack::json wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_range_bearing
                          wolfpack::plugin_absolute)
 endif()
+
+# The threaded back-end, alone in its executable so CI's ThreadSanitizer build compiles only it.
+if(TARGET wolfpack::ceres)
+  wolfpack_add_test(problem_thread_tests SOURCES threaded_test.cpp
+                    LIBS wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_range_bearing wolfpack::plugin_absolute)
+endif()
+
+# Heap traffic of the whole Problem: its own executable, since the counting allocator
+# (tests/support/counting_allocator.hpp) replaces the global operator new.
+if(TARGET wolfpack::ceres)
+  wolfpack_add_test(problem_memory_tests SOURCES memory_test.cpp
+                    LIBS wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_absolute wolfpack::plugin_imu)
+endif()

@@ -18,11 +18,13 @@
 
 namespace wolfpack::test::hello {
 
-using Estimator = Problem<Space2d,
-                          Sensor<"odom", Odom2dSensor, Odom2dProcessor>,
-                          Sensor<"rb", RangeBearingSensor, RangeBearingProcessor>,
-                          Sensor<"fix", AbsoluteSensor, AbsolutePoseProcessor<Space2d>>,
-                          CeresBackend>;
+template <class Manager>
+using EstimatorWith = Problem<Space2d,
+                              Sensor<"odom", Odom2dSensor, Odom2dProcessor>,
+                              Sensor<"rb", RangeBearingSensor, RangeBearingProcessor>,
+                              Sensor<"fix", AbsoluteSensor, AbsolutePoseProcessor<Space2d>>,
+                              Manager, CeresBackend>;
+using Estimator = EstimatorWith<KeepAll>;
 
 /// The simulated world: a robot driving a circle-ish path among point landmarks.
 struct World {
@@ -65,8 +67,9 @@ struct World {
 
 /// Parameters of the hello world: keyframe every second of odometry, the first frame at the
 /// origin with a prior, the sensor extrinsics fixed or estimated.
-inline Estimator::Params params(bool estimate_extrinsics) {
-  Estimator::Params p;
+template <class E = Estimator>
+typename E::Params params(bool estimate_extrinsics) {
+  typename E::Params p;
   p.first_frame.mode = PriorMode::kFactor;
   p.first_frame.blocks[0].value = Eigen::Vector2d::Zero();
   p.first_frame.blocks[0].sigma = Eigen::Vector2d::Constant(0.01);

@@ -17,13 +17,14 @@ TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
 
 // Runs the hello world for `seconds`: odometry at 10 Hz, range-bearing at 1 Hz (offset 0.5 s, so
 // its captures wait for the odometry's keyframes or vote their own).
-void run(Estimator& est, const World& w, double seconds, std::mt19937* rng = nullptr) {
+template <class E>
+void run(E& est, const World& w, double seconds, std::mt19937* rng = nullptr) {
   for (int k = 1; k <= static_cast<int>(seconds * 10); ++k) {
     const double t0 = 0.1 * (k - 1), t1 = 0.1 * k;
-    REQUIRE(est.process<"odom">(at(t1), World::increment(t0, t1)) == motion::Status::kOk);
+    REQUIRE(est.template process<"odom">(at(t1), World::increment(t0, t1)) == motion::Status::kOk);
     if (k % 10 == 0) {
       const auto obs = w.observe(t1, rng, rng ? 0.01 : 0, rng ? 0.002 : 0);
-      REQUIRE(est.process<"rb">(at(t1), std::span<const RangeBearingObservation>(obs)) == motion::Status::kOk);
+      REQUIRE(est.template process<"rb">(at(t1), std::span<const RangeBearingObservation>(obs)) == motion::Status::kOk);
     }
   }
 }
@@ -137,6 +138,62 @@ TEST_CASE("problem: bad data is refused with its status and changes nothing") {
   motion::Pose2<double> x;
   REQUIRE(est.state(at(0.1), x));
   CHECK(x.p.x() == Approx(0.05));
+}
+
+TEST_CASE("problem: a sliding window keeps N keyframes and anchors the new oldest (fix, or a prior)") {
+  World w;
+  for (OldestPolicy policy : {OldestPolicy::kFix, OldestPolicy::kPrior}) {
+    using E = hello::EstimatorWith<SlidingWindow>;
+    auto p = hello::params<E>(false);
+    p.manager.window = 5;
+    p.manager.oldest = policy;
+    E est(p);
+    est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+    run(est, w, 12.0);
+    REQUIRE(est.tree().check().ok());
+    CHECK(est.tree().numFrames() == 5);
+    CHECK(est.keyframesMade() == 13);
+    CHECK(est.manager().removed_total == 8);
+    const auto& oldest = *est.tree().frame(est.tree().firstFrame());
+    CHECK(oldest.t == at(8.0));
+    const auto& P = oldest.blocks.state.get<key::P>();
+    if (policy == OldestPolicy::kFix) {
+      CHECK(P.fixed());
+    } else {
+      CHECK_FALSE(P.fixed());
+      CHECK(P.hasPrior());
+    }
+    // Landmarks seen only from removed keyframes went with them; the rest are constrained.
+    est.tree().landmarks<PointLandmark2d>().forEach([&](auto, const auto& n) { CHECK_FALSE(n.constrained_by.empty()); });
+    const SolveReport r = est.solve();
+    INFO(r.brief);
+    CHECK(r.solved);
+    CHECK(r.final_cost < 1e-10);
+    CHECK((est.tree().frame(est.tree().lastFrame())->blocks.state.get<key::P>().coeffs() - World::pose(12.0).p).norm() < 1e-6);
+  }
+}
+
+TEST_CASE("problem: a dual-rate window keeps recent keyframes dense and older ones thinned") {
+  World w;
+  using E = hello::EstimatorWith<DualRateWindow>;
+  auto p = hello::params<E>(false);
+  p.manager.window = 8;
+  p.manager.recent = 3;
+  p.manager.rate = 2;
+  E est(p);
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  run(est, w, 20.0);
+  REQUIRE(est.tree().check().ok());
+  CHECK(est.tree().numFrames() == 8);
+  std::vector<double> stamps;
+  for (const auto& [ns, h] : est.tree().trajectory()) stamps.push_back(est.tree().frame(h)->t.seconds());
+  // The newest three (18, 19, 20 s) are 1 s apart; older than those, 2 s apart.
+  INFO([&] { std::ostringstream s; for (double x : stamps) s << x << " "; return s.str(); }());
+  REQUIRE(stamps.size() == 8);
+  for (std::size_t i = 6; i < 8; ++i) CHECK(stamps[i] - stamps[i - 1] == Approx(1.0));
+  for (std::size_t i = 1; i < 6; ++i) CHECK(stamps[i] - stamps[i - 1] == Approx(2.0));
+  const SolveReport r = est.solve();
+  CHECK(r.solved);
 }
 
 }  // namespace wolfpack::test

@@ -56,10 +56,11 @@ struct WindowCommon {
       if (policy == OldestPolicy::kFix) {
         if (!block.fixed()) tree.setFixed(ref, k.value, true);
       } else if (!block.hasPrior()) {
-        using Block = std::remove_reference_t<decltype(block)>;
-        const typename Block::Covariance cov = Block::Covariance::Identity() * (prior_sigma * prior_sigma);
-        tree.setBlock(ref, k.value, [&](auto& b) { static_cast<void>(b.setPrior(b.value(), cov)); },
-                      tree::Event::Type::kBlockPrior);
+        // setBlock's lambda is instantiated for every block type of the frame: size it from b.
+        tree.setBlock(ref, k.value, [&](auto& b) {
+          using Block = std::remove_reference_t<decltype(b)>;
+          static_cast<void>(b.setPrior(b.value(), Block::Covariance::Identity() * (prior_sigma * prior_sigma)));
+        }, tree::Event::Type::kBlockPrior);
       }
     });
   }

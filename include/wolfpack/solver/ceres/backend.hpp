@@ -25,7 +25,7 @@
 // WARNING
 //  * The estimate written back is that of the changes drained at startSolve(): blocks made later
 //    keep their initial guess until the next solve.
-//  * covariance() waits for a running solve.
+//  * covariance() waits for a running or requested solve (it reads the solver's own problem).
 #pragma once
 
 #include <wolfpack/solver/ceres/cost_function.hpp>
@@ -199,7 +199,7 @@ class Engine {
   bool covariance(TreeT& tree, tree::NodeRef owner, std::size_t key, Eigen::MatrixXd& out) {
     const std::uint64_t s = tree.serialOf(owner, key);
     std::unique_lock lock(mutex_);
-    done_.wait(lock, [&] { return !solving_; });
+    done_.wait(lock, [&] { return !solving_ && !requested_; });  // the latest changes are in the mirror
     auto it = mirror_.find(s);
     if (s == 0 || it == mirror_.end() || problem_.IsParameterBlockConstant(it->second.values.data())) return false;
     ::ceres::Covariance::Options opt;
