@@ -15,7 +15,7 @@
 # .ci/run runs command (b) exactly as the README writes it.
 set -euo pipefail
 
-MAIN_EXAMPLE=lie_tour  # the README's main example (examples/<name>.cpp): change it here, nowhere else
+MAIN_EXAMPLE=hello_wolfpack  # the README's main example (examples/<name>.cpp): change it here, nowhere else
 
 PACKAGES=(cmake g++ libeigen3-dev libceres-dev libsuitesparse-dev catch2 nlohmann-json3-dev libbenchmark-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)

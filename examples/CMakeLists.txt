@@ -6,3 +6,17 @@ foreach(example lie_tour)
     wolfpack_warnings(${example})
   endif()
 endforeach()
+
+# WOLF's hello world: a Problem composed from three plugins, parameters from hello_wolfpack.json.
+if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
+  add_executable(hello_wolfpack hello_wolfpack.cpp)
+  target_link_libraries(hello_wolfpack PRIVATE wolfpack::ceres wolfpack::json wolfpack::plugin_odometry
+                                               wolfpack::plugin_range_bearing wolfpack::plugin_absolute)
+  target_compile_definitions(hello_wolfpack PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  wolfpack_warnings(hello_wolfpack)
+  if(WOLFPACK_BUILD_TESTS)
+    add_test(NAME "examples: hello_wolfpack runs and solves" COMMAND hello_wolfpack)
+    set_tests_properties("examples: hello_wolfpack runs and solves" PROPERTIES
+      PASS_REGULAR_EXPRESSION "after solving.*landmark 2: position error 0\\.0[0-4]")
+  endif()
+endif()

@@ -12,6 +12,8 @@
 // Blocks<Space, Keys> holds one StateBlock per key with its use count: a block is *active* (reaches
 // the solver) while at least one factor uses it.
 //
+// Every node has an `id`, unique per node kind over the tree's life (WOLF's node ids).
+//
 // Invariants: links are bidirectional (Tree keeps them so and Tree::check() verifies it); a
 // block's `uses` equals the number of (factor, place) pairs that point at it; serial[k] != 0 while
 // active, unique over the life of the tree (what a solver back-end keys its mirror by).
@@ -100,6 +102,7 @@ struct Blocks<Space, meta::TypeList<Keys...>> {
 
 template <class Space, class FrameKeys>
 struct Frame {
+  std::uint32_t id = 0;  // tree-wide, per node kind, in creation order (what print() shows)
   TimeStamp t;
   Blocks<Space, FrameKeys> blocks;
   std::vector<NodeRef> captures;
@@ -116,6 +119,7 @@ struct MotionSummary {
 };
 
 struct Feature {
+  std::uint32_t id = 0;  // tree-wide, per node kind, in creation order (what print() shows)
   NodeRef capture;
   Eigen::VectorXd measurement;
   Eigen::MatrixXd covariance;
@@ -126,6 +130,7 @@ struct Feature {
 
 template <class Space, class DynamicKeys, class FrameT, std::size_t SensorIndex>
 struct Capture {
+  std::uint32_t id = 0;  // tree-wide, per node kind, in creation order (what print() shows)
   static constexpr std::size_t kSensor = SensorIndex;  // which sensor's data (one type per sensor)
   TimeStamp t;
   Handle<FrameT> frame;
@@ -146,6 +151,7 @@ struct Loss {
 
 template <class F>
 struct FactorNode {
+  std::uint32_t id = 0;  // tree-wide, per node kind, in creation order (what print() shows)
   static constexpr std::size_t kPlaces = meta::Size<typename F::Blocks>;
   F factor;
   Handle<Feature> feature;
@@ -159,6 +165,7 @@ struct FactorNode {
 
 template <class Space, class L>
 struct LandmarkNode {
+  std::uint32_t id = 0;  // tree-wide, per node kind, in creation order (what print() shows)
   L data;
   Blocks<Space, typename L::Keys> blocks;
   std::vector<NodeRef> constrained_by;

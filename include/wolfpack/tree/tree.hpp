@@ -232,6 +232,7 @@ class Tree {
   Handle<FrameT> addFrame(TimeStamp t) {
     if (auto it = by_time_.find(t.ns()); it != by_time_.end()) return it->second;
     const Handle<FrameT> h = frames_.emplace(t);
+    frames_.get(h)->id = nextId(NodeKind::kFrame);
     by_time_.emplace(t.ns(), h);
     return h;
   }
@@ -241,6 +242,7 @@ class Tree {
     FrameT* fr = frame(f);
     if (!fr) return {};
     const Handle<CaptureT<S>> h = std::get<S>(captures_).emplace(t, f);
+    std::get<S>(captures_).get(h)->id = nextId(NodeKind::kCapture);
     fr->captures.push_back(ref(h));
     return h;
   }
@@ -250,13 +252,16 @@ class Tree {
     withCapture(capture, [&](auto& c) { list = &c.features; });
     if (!list) return {};
     const Handle<Feature> h = features_.emplace(capture, std::move(z), std::move(cov));
+    features_.get(h)->id = nextId(NodeKind::kFeature);
     list->push_back(h);
     return h;
   }
 
   template <class L>
   Handle<LandmarkT<L>> addLandmark(L data) {
-    return landmarks<L>().emplace(std::move(data));
+    const Handle<LandmarkT<L>> h = landmarks<L>().emplace(std::move(data));
+    landmarks<L>().get(h)->id = nextId(NodeKind::kLandmark);
+    return h;
   }
 
   /// A factor of sensor S's processor on `feature`, its places resolved through `links` and
@@ -275,6 +280,7 @@ class Tree {
     if (!ok) return {};
     const Handle<FactorT<F>> h = factors<F>().emplace(std::move(f), feat, loss);
     FactorT<F>& node = *factor(h);
+    node.id = nextId(NodeKind::kFactor);
     const NodeRef me = ref(h);
     node.owner = owner;
     node.key = key;
@@ -368,6 +374,29 @@ class Tree {
   template <class Fn>
   bool withCapture(NodeRef r, Fn&& fn) const {
     return const_cast<Tree*>(this)->withCapture(r, [&](const auto& c) { fn(c); });
+  }
+
+  /// The node's id (see nodes.hpp); the sensor index for sensors; 0 when it does not exist.
+  std::uint32_t idOf(NodeRef r) const {
+    std::uint32_t id = 0;
+    switch (r.kind) {
+      case NodeKind::kFrame:
+        if (const FrameT* f = frame(r.template as<FrameT>())) id = f->id;
+        break;
+      case NodeKind::kCapture: withCapture(r, [&](const auto& c) { id = c.id; }); break;
+      case NodeKind::kFeature:
+        if (const Feature* f = feature(r.template as<Feature>())) id = f->id;
+        break;
+      case NodeKind::kFactor: visitFactor(r, [&](const auto& n) { id = n.id; }); break;
+      case NodeKind::kLandmark:
+        meta::withIndex<kNumLandmarkKinds>(r.type, [&](auto k) {
+          using L = meta::At<decltype(k)::value, LandmarkKinds>;
+          if (const auto* n = landmark(r.template as<LandmarkT<L>>())) id = n->id;
+        });
+        break;
+      case NodeKind::kSensor: id = r.type; break;
+    }
+    return id;
   }
 
   bool exists(NodeRef r) const {
@@ -488,6 +517,8 @@ class Tree {
   }
 
  private:
+  std::uint32_t nextId(NodeKind k) { return next_id_[static_cast<std::size_t>(k)]++; }
+
   bool removeImpl(NodeRef r, bool prune) {
     switch (r.kind) {
       case NodeKind::kFrame: return removeFrame(r.template as<FrameT>());
@@ -604,6 +635,7 @@ class Tree {
   typename Types::SensorNodes sensors_;
   std::vector<Event> events_;
   std::uint64_t next_serial_ = 0;
+  std::array<std::uint32_t, 6> next_id_{};
   bool prune_ = false;
 };
 

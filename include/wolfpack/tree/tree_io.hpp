@@ -6,8 +6,8 @@
 //   depth 2  + captures            depth 3  + features       depth 4  + factors
 // `states` adds each active block's value, `flags` marks blocks est(imated) / fix(ed) and
 // inactive ones, `constrained_by` lists the factors constraining each node. A motion capture
-// prints its buffer size, delta and calibration. Node names are kind letter + pool index:
-// S sensor, F frame, C capture, f feature, X factor, L landmark.
+// prints its buffer size, delta and calibration. Node names are kind letter + id:
+// S sensor, F frame, C capture, f feature, X factor, L landmark, then the node's id (nodes.hpp).
 //
 // Minimal use:
 //   tree::print(std::cout, est.tree(), {.depth = 4, .states = true});
@@ -34,9 +34,10 @@ struct PrintOptions {
 };
 
 namespace detail {
-inline std::string name(const NodeRef& r) {
+template <class TreeT>
+std::string name(const TreeT& tree, const NodeRef& r) {
   static constexpr char kLetter[] = {'F', 'C', 'f', 'X', 'L', 'S'};
-  return std::string(1, kLetter[static_cast<int>(r.kind)]) + std::to_string(r.kind == NodeKind::kSensor ? r.type : r.index);
+  return std::string(1, kLetter[static_cast<int>(r.kind)]) + std::to_string(tree.idOf(r));
 }
 inline std::string vec(const Eigen::VectorXd& v) {
   std::ostringstream s;
@@ -64,10 +65,11 @@ void printBlocks(std::ostream& os, const BlocksT& blocks, const PrintOptions& o)
     if (o.states && active) os << " = " << vec(block.coeffs());
   });
 }
-inline void printBy(std::ostream& os, const std::vector<NodeRef>& by, const PrintOptions& o, const std::string& indent) {
+template <class TreeT>
+void printBy(std::ostream& os, const TreeT& tree, const std::vector<NodeRef>& by, const PrintOptions& o, const std::string& indent) {
   if (!o.constrained_by || by.empty()) return;
   os << indent << "  <-- ";
-  for (const NodeRef& f : by) os << name(f) << ' ';
+  for (const NodeRef& f : by) os << name(tree, f) << ' ';
   os << '\n';
 }
 }  // namespace detail
@@ -91,10 +93,10 @@ void print(std::ostream& os, const Tree<C>& tree, const PrintOptions& o = {}) {
     (([&] {
        using Sen = meta::At<S, typename C::Sensors>;
        const auto& node = tree.template sensor<S>();
-       os << "  " << detail::name(TreeT::sensorRef(S)) << " \"" << Sen::kName.view() << "\"";
+       os << "  " << detail::name(tree, TreeT::sensorRef(S)) << " \"" << Sen::kName.view() << "\"";
        detail::printBlocks(os, node.blocks, o);
        os << '\n';
-       detail::printBy(os, node.constrained_by, o, "  ");
+       detail::printBy(os, tree, node.constrained_by, o, "  ");
        meta::forEach<typename Sen::ProcessorList>([&](auto p) { os << "    Prc \"" << detail::kindName<typename decltype(p)::type>() << "\"\n"; });
      }()),
      ...);
@@ -104,32 +106,32 @@ void print(std::ostream& os, const Tree<C>& tree, const PrintOptions& o = {}) {
   for (const auto& [ns, h] : tree.trajectory()) {
     const FrameT& f = *tree.frame(h);
     const NodeRef fr = TreeT::ref(h);
-    os << "  " << detail::name(fr) << " t = " << std::fixed << std::setprecision(9) << f.t.seconds() << std::defaultfloat;
+    os << "  " << detail::name(tree, fr) << " t = " << std::fixed << std::setprecision(9) << f.t.seconds() << std::defaultfloat;
     detail::printBlocks(os, f.blocks, o);
     os << '\n';
-    detail::printBy(os, f.constrained_by, o, "  ");
+    detail::printBy(os, tree, f.constrained_by, o, "  ");
     if (o.depth < 2) continue;
     for (const NodeRef& c : f.captures) {
       tree.withCapture(c, [&](const auto& cap) {
         using Cap = std::remove_cvref_t<decltype(cap)>;
-        os << "    " << detail::name(c) << " \"" << meta::At<Cap::kSensor, typename C::Sensors>::kName.view() << "\"";
+        os << "    " << detail::name(tree, c) << " \"" << meta::At<Cap::kSensor, typename C::Sensors>::kName.view() << "\"";
         detail::printBlocks(os, cap.blocks, o);
         if (cap.motion.present())
           os << " buffer = " << cap.motion.buffer_size << " delta = " << detail::vec(cap.motion.delta)
              << (cap.motion.calib.size() ? " calib = " + detail::vec(cap.motion.calib) : std::string());
         os << '\n';
-        detail::printBy(os, cap.constrained_by, o, "    ");
+        detail::printBy(os, tree, cap.constrained_by, o, "    ");
         if (o.depth < 3) return;
         for (const Handle<Feature>& fh : cap.features) {
           const Feature& ft = *tree.feature(fh);
-          os << "      " << detail::name(TreeT::ref(fh)) << " z = " << detail::vec(ft.measurement) << '\n';
+          os << "      " << detail::name(tree, TreeT::ref(fh)) << " z = " << detail::vec(ft.measurement) << '\n';
           if (o.depth < 4) continue;
           for (const NodeRef& x : ft.factors) {
             tree.visitFactor(x, [&](const auto& n) {
               using F = std::remove_cvref_t<decltype(n.factor)>;
-              os << "        " << detail::name(x) << ' ' << detail::kindName<F>() << " -->";
+              os << "        " << detail::name(tree, x) << ' ' << detail::kindName<F>() << " -->";
               for (std::size_t p = 0; p < n.owner.size(); ++p)
-                if (std::find(n.owner.begin(), n.owner.begin() + p, n.owner[p]) == n.owner.begin() + p) os << ' ' << detail::name(n.owner[p]);
+                if (std::find(n.owner.begin(), n.owner.begin() + p, n.owner[p]) == n.owner.begin() + p) os << ' ' << detail::name(tree, n.owner[p]);
               os << '\n';
             });
           }
@@ -143,11 +145,11 @@ void print(std::ostream& os, const Tree<C>& tree, const PrintOptions& o = {}) {
     using L = typename decltype(t)::type;
     tree.template landmarks<L>().forEach([&](auto h, const auto& n) {
       const NodeRef r = TreeT::ref(h);
-      os << "  " << detail::name(r) << ' ' << detail::kindName<L>();
+      os << "  " << detail::name(tree, r) << ' ' << detail::kindName<L>();
       if constexpr (requires { n.data.id; }) os << " id = " << n.data.id;
       detail::printBlocks(os, n.blocks, o);
       os << '\n';
-      detail::printBy(os, n.constrained_by, o, "  ");
+      detail::printBy(os, tree, n.constrained_by, o, "  ");
     });
   });
 }
