@@ -54,7 +54,8 @@
 
 namespace wolfpack {
 
-/// The default back-end slot: no solver, the tree only.
+/// The default back-end slot: no solver, the tree only. Nothing mirrors the tree's change log, so
+/// the Problem drains it (update) after every keyframe: it stays bounded over a long run.
 struct NoBackend {
   static constexpr bool kIsBackend = true;
   struct Params {};
@@ -347,6 +348,7 @@ class Problem {
     ++keyframes_made_;
     broadcast<kNumProcessors>(tree::Tree<Composition>::ref(f), t, Duration::fromNanoseconds(0));
     manager_.keyframeAdded(tree_);
+    if constexpr (std::is_same_v<BackendSlot, NoBackend>) backend_.update(tree_);
   }
   void applyFirstFrame(FrameT& frame) {
     const FirstFrame<Composition>& ff = params_.first_frame;
@@ -372,6 +374,7 @@ class Problem {
     if (!guessed) copyLastEstimate(f);
     broadcast<Origin>(ref, t, tolerance);
     manager_.keyframeAdded(tree_);
+    if constexpr (std::is_same_v<BackendSlot, NoBackend>) backend_.update(tree_);
     return tree_.frame(f) ? f : tree::Handle<FrameT>{};
   }
 
