@@ -6,54 +6,10 @@
 
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstddef>
-#include <cstdlib>
 #include <memory>
-#include <new>
+#include <vector>
 
-namespace {
-std::atomic<long> g_allocations{0};
-
-// Every replaceable form of operator new counts and allocates with malloc (aligned_alloc for
-// over-aligned types), and every operator delete frees: one allocator for all forms, so a sanitizer
-// sees matching pairs whichever form the standard library or Catch2 picks.
-void* counted(std::size_t n, std::size_t align = 0) noexcept {
-  ++g_allocations;
-  if (n == 0) n = 1;
-  if (align > alignof(std::max_align_t)) return std::aligned_alloc(align, (n + align - 1) / align * align);
-  return std::malloc(n);
-}
-void* countedOrThrow(std::size_t n, std::size_t align = 0) {
-  if (void* p = counted(n, align)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t n) { return countedOrThrow(n); }
-void* operator new[](std::size_t n) { return countedOrThrow(n); }
-void* operator new(std::size_t n, std::align_val_t a) { return countedOrThrow(n, static_cast<std::size_t>(a)); }
-void* operator new[](std::size_t n, std::align_val_t a) { return countedOrThrow(n, static_cast<std::size_t>(a)); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted(n); }
-void* operator new(std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted(n, static_cast<std::size_t>(a));
-}
-void* operator new[](std::size_t n, std::align_val_t a, const std::nothrow_t&) noexcept {
-  return counted(n, static_cast<std::size_t>(a));
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t, const std::nothrow_t&) noexcept { std::free(p); }
+#include "support/counting_allocator.hpp"  // this executable's global operator new (one TU only)
 
 using namespace wolfpack;
 using namespace wolfpack::test;
@@ -68,7 +24,7 @@ TEST_CASE("motion: no heap allocation per sample, per query, per split or per fa
   for (int k = 0; k < 2000; ++k) us.push_back(Fx::data(rng));
   const auto x0 = Pre::State::identity();
 
-  const long before = g_allocations.load();
+  const auto before = test::heap::snapshot();
   pre->reset(TimeStamp::fromSeconds(1.0), Fx::calib());
   Pre::State x;
   for (int k = 0; k < 2000; ++k) {
@@ -83,7 +39,7 @@ TEST_CASE("motion: no heap allocation per sample, per query, per split or per fa
   motion::MotionFactor<motion::Imu<double>>::J_res_state J_xi, J_xj;
   motion::MotionFactor<motion::Imu<double>>::J_res_calib J_ci, J_cj;
   const auto r = f.residual(x0, x, Fx::calib(), Fx::calib(), &J_xi, &J_xj, &J_ci, &J_cj);
-  const long after = g_allocations.load();
+  const auto after = test::heap::snapshot();
   CHECK(std::isfinite(r.norm()));
-  CHECK(after - before == 0);
+  CHECK((after - before).allocations == 0);
 }

@@ -10,7 +10,10 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <random>
+#include <vector>
 
 namespace wolfpack::test::imupose {
 
@@ -35,7 +38,22 @@ struct AtRest {
     u.tail<3>() = bias.tail<3>() + sg * Eigen::Vector3d(n(rng), n(rng), n(rng));
     return u;
   }
+  /// n samples drawn ahead (benchmarks and allocation counts keep the RNG out of the measured loop).
+  std::vector<Vector6d> samples(std::size_t n) {
+    std::vector<Vector6d> out(n);
+    for (auto& u : out) u = sample();
+    return out;
+  }
+  /// The stamp of sample k (k = 0 is the first keyframe's).
+  TimeStamp stamp(std::int64_t k) const { return TimeStamp::fromNanoseconds(k * std::llround(1e9 / rate)); }
 };
+
+/// The truth of the pose sensor: at the origin, level; 1 cm and 2 mrad standard deviations.
+inline PoseMeasurement<Space3d> fixAtOrigin() {
+  PoseMeasurement<Space3d> fix;
+  fix.covariance.diagonal() << 0.01 * 0.01, 0.01 * 0.01, 0.01 * 0.01, 0.002 * 0.002, 0.002 * 0.002, 0.002 * 0.002;
+  return fix;
+}
 
 /// Keyframes every `span` seconds by the IMU; the pose sensor joins them; first frame at rest with a prior.
 template <class E>
