@@ -2,6 +2,9 @@
 #   plugins/<name>/include/wolfpack/plugins/<name>/*.hpp   its sensor, processor, factor, landmark types
 #   plugins/<name>/tests/*.cpp                            its tests (one Catch2 executable: plugin_<name>_tests)
 #   plugins/<name>/README.md                               what it provides; the plugins it depends on
+#   plugins/<name>/tests/depends.txt (optional)            other plugins its tests compose with, one name a
+#                                                         line (e.g. `odometry`): tests/CMakeLists.txt links
+#                                                         wolfpack::plugin_<each> into plugin_<name>_tests
 # A new modality is a new folder: nothing in the core (include/wolfpack/) or in this file changes.
 # Target: wolfpack::plugin_<name> (INTERFACE: its include folder + wolfpack::wolfpack).
 file(GLOB _plugin_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)

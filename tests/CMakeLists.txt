@@ -30,9 +30,15 @@ get_property(_plugins GLOBAL PROPERTY WOLFPACK_PLUGINS)
 foreach(_plugin IN LISTS _plugins)
   file(GLOB _plugin_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/${_plugin}/tests/*.cpp)
   if(_plugin_tests)
+    # Other plugins the tests compose with (plugins/<name>/tests/depends.txt, one name a line).
+    set(_plugin_deps)
+    if(EXISTS ${PROJECT_SOURCE_DIR}/plugins/${_plugin}/tests/depends.txt)
+      file(STRINGS ${PROJECT_SOURCE_DIR}/plugins/${_plugin}/tests/depends.txt _names REGEX "^[a-z0-9_]+$")
+      list(TRANSFORM _names PREPEND wolfpack::plugin_ OUTPUT_VARIABLE _plugin_deps)
+    endif()
     # The shared checker's autodiff half (ceres::Jet) and the JSON readers: the core's optional targets.
     wolfpack_add_test(plugin_${_plugin}_tests SOURCES ${_plugin_tests}
-                      LIBS wolfpack::plugin_${_plugin} $<TARGET_NAME_IF_EXISTS:wolfpack::ceres>
+                      LIBS wolfpack::plugin_${_plugin} ${_plugin_deps} $<TARGET_NAME_IF_EXISTS:wolfpack::ceres>
                            $<TARGET_NAME_IF_EXISTS:wolfpack::json>)
   endif()
 endforeach()
