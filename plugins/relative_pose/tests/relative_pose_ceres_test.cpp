@@ -1,0 +1,68 @@
+// RelativePose<Space2d> through the Ceres adapter (CostFunctionOf): Ceres's GradientChecker with
+// LieManifold on the SO2 blocks, its tangent Jacobians compared with the shared checker's rule.
+#include "support/jacobian_check.hpp"
+
+#include <wolfpack/lie/rn.hpp>
+#include <wolfpack/lie/so2.hpp>
+#include <wolfpack/plugins/relative_pose/relative_pose_factor.hpp>
+#include <wolfpack/solver/ceres/cost_function.hpp>
+#include <wolfpack/solver/ceres/manifold.hpp>
+
+#include <ceres/gradient_checker.h>
+#include <ceres/manifold.h>
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstddef>
+#include <random>
+#include <vector>
+
+#include "solver/catch_after_ceres.hpp"  // last: glog's CHECK must not replace Catch2's
+
+using namespace wolfpack;
+namespace cb = wolfpack::ceres_backend;
+
+namespace {
+template <class G>
+std::array<double, G::kAmbientDim> storage(const G& g) {
+  std::array<double, G::kAmbientDim> a{};
+  Eigen::Map<typename G::Coeffs>{a.data()} = g.coeffs();
+  return a;
+}
+}  // namespace
+
+TEST_CASE("loop_closure: RelativePose Ceres cost function passes GradientChecker", "[relative_pose][ceres]") {
+  using Cost = cb::CostFunctionOf<RelativePose<Space2d>>;
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-3.0, 3.0), a(-3.1, 3.1);
+  Eigen::Matrix3d W;
+  W << 2.0, 0.0, 0.0, 0.5, 3.0, 0.0, -0.3, 0.2, 10.0;
+  for (int k = 0; k < 5; ++k) {
+    const lie::R2d p_i(Eigen::Vector2d(u(rng), u(rng))), p_j(Eigen::Vector2d(u(rng), u(rng)));
+    const lie::SO2d o_i(a(rng)), o_j(a(rng));
+    const Cost cost(RelativePose<Space2d>(Eigen::Vector2d(u(rng), u(rng)), lie::SO2d(a(rng)), W));
+    REQUIRE(cost.num_residuals() == 3);
+    REQUIRE(cost.parameter_block_sizes() == std::vector<int>{2, 2, 2, 2});
+    auto pi = storage(p_i), oi = storage(o_i), pj = storage(p_j), oj = storage(o_j);
+    const double* params[] = {pi.data(), oi.data(), pj.data(), oj.data()};
+    const cb::LieManifold<lie::SO2d> so2;
+    const std::vector<const ceres::Manifold*> manifolds{nullptr, &so2, nullptr, &so2};
+    ceres::NumericDiffOptions nd;
+    nd.ridders_relative_initial_step_size = 1e-4;
+    const ceres::GradientChecker checker(&cost, &manifolds, nd);
+    ceres::GradientChecker::ProbeResults results;
+    (void)checker.Probe(params, 1e-6, &results);
+    INFO("scene " << k << "\n" << results.error_log);
+    REQUIRE(results.return_value);
+    REQUIRE(results.local_jacobians.size() == 4);
+    for (std::size_t b = 0; b < results.local_jacobians.size(); ++b) {
+      const test::JacobianComparison c = test::compareJacobians(
+          results.local_jacobians[b], results.local_numeric_jacobians[b], 1e-6, "GradientChecker numeric");
+      INFO("block " << b << "\n" << c.report);
+      CHECK(c.ok);
+    }
+  }
+}
