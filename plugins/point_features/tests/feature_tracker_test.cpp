@@ -1,0 +1,203 @@
+// The feature tracker in a whole 2D Problem: odometry + simulated point features along a straight
+// corridor. Keyframes voted when the tracks drop below min_tracks (at the expected stamps, derived
+// below by hand), one PointFeature2d per origin↔keyframe match, the track matrix bounded, and a solve
+// that recovers the noise-free trajectory from perturbed estimates — with the odometry factors
+// removed too, so the point features alone do it. Then the tracker joining the odometry's keyframes
+// (incoming at a keyframe, and last at a keyframe broadcast after it).
+#include <wolfpack/plugins/odometry/odometry.hpp>
+#include <wolfpack/plugins/point_features/point_feature_tracker.hpp>
+#include <wolfpack/problem/problem.hpp>
+#include <wolfpack/solver/ceres/backend.hpp>
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "solver/catch_after_ceres.hpp"  // last: glog's CHECK must not replace Catch2's
+
+using namespace wolfpack;
+
+namespace {
+
+using Estimator = Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dProcessor>,
+                          Sensor<"points", PointFeatureSensor, PointFeatureTracker>, CeresBackend>;
+
+TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
+
+// The robot drives along +x at 1 m/s, heading 0. Points at x = 0.25 + 0.5 k, y = ±1 (id 2k, 2k+1),
+// seen when 0 < x_point − x_robot ≤ 4 m (ahead, within range): no point is ever exactly on an edge
+// at the 10 Hz capture stamps.
+motion::Pose2<double> truth(double t) { return motion::Pose2<double>(Eigen::Vector2d(t, 0.0), lie::SO2d(0.0)); }
+std::vector<PointObservation2d> observe(double t) {
+  std::vector<PointObservation2d> out;
+  const auto x = truth(t);
+  for (int k = 0; k < 60; ++k)
+    for (int side = 0; side < 2; ++side) {
+      const Eigen::Vector2d p(0.25 + 0.5 * k, side ? -1.0 : 1.0);
+      const Eigen::Vector2d z = x.R.inverse().act(p - x.p);
+      if (z.x() > 0 && z.x() <= 4.0) out.push_back({2 * k + side, z, Eigen::Matrix2d::Identity() * 1e-4});
+    }
+  return out;
+}
+
+Estimator::Params params() {
+  Estimator::Params p;
+  p.first_frame.mode = PriorMode::kFactor;
+  p.first_frame.blocks[0].value = Eigen::Vector2d::Zero();
+  p.first_frame.blocks[0].sigma = Eigen::Vector2d::Constant(0.001);
+  p.first_frame.blocks[1].value = Eigen::Matrix<double, 1, 1>::Zero();
+  p.first_frame.blocks[1].sigma = Eigen::Matrix<double, 1, 1>::Constant(0.001);
+  auto& odom = std::get<0>(p.processors);
+  odom.vote.enabled = false;  // the tracker makes the keyframes
+  odom.time_tolerance = 0.05;
+  auto& tracker = std::get<1>(p.processors);
+  tracker.time_tolerance = 0.05;
+  tracker.min_tracks = 10;
+  p.backend.max_iterations = 100;
+  return p;
+}
+
+// Odometry then points at 10 Hz up to t_end (points first when points_first).
+void drive(Estimator& est, double t_end, bool points_first = false) {
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  auto obs = observe(0.0);
+  REQUIRE(est.process<"points">(at(0.0), std::span<const PointObservation2d>(obs)) == motion::Status::kOk);
+  for (int k = 1; k <= static_cast<int>(t_end * 10 + 0.5); ++k) {
+    const double t0 = 0.1 * (k - 1), t1 = 0.1 * k;
+    const auto a = truth(t0), b = truth(t1);
+    const Eigen::Vector2d dp = a.R.inverse().act(b.p - a.p);
+    const Eigen::Vector3d u(dp.x(), dp.y(), b.R.angle() - a.R.angle());
+    obs = observe(t1);
+    if (points_first) REQUIRE(est.process<"points">(at(t1), std::span<const PointObservation2d>(obs)) == motion::Status::kOk);
+    REQUIRE(est.process<"odom">(at(t1), u) == motion::Status::kOk);
+    if (!points_first) REQUIRE(est.process<"points">(at(t1), std::span<const PointObservation2d>(obs)) == motion::Status::kOk);
+  }
+}
+
+std::vector<double> keyframeStamps(const Estimator& est) {
+  std::vector<double> out;
+  for (const auto& [ns, h] : est.tree().trajectory()) out.push_back(est.tree().frame(h)->t.seconds());
+  return out;
+}
+
+// Every PointFeature2d links consecutive keyframes; the count per later keyframe.
+std::vector<std::size_t> factorsPerKeyframe(const Estimator& est) {
+  const std::vector<double> kf = keyframeStamps(est);
+  std::vector<std::size_t> count(kf.size(), 0);
+  est.tree().factors<PointFeature2d>().forEach([&](auto, const auto& n) {
+    const double ti = est.tree().frame(n.owner[0].template as<Estimator::FrameT>())->t.seconds();
+    const double tj = est.tree().frame(n.owner[2].template as<Estimator::FrameT>())->t.seconds();
+    std::size_t j = 0;
+    while (j < kf.size() && std::abs(kf[j] - tj) > 1e-9) ++j;
+    REQUIRE(j < kf.size());
+    REQUIRE(j > 0);
+    CHECK(std::abs(kf[j - 1] - ti) < 1e-9);  // consecutive keyframes
+    ++count[j];
+  });
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("feature_tracker: keyframes when tracks drop below min_tracks, one factor per match, trajectory recovered") {
+  // By hand: at a keyframe at x_K the visible points are x_K < x ≤ x_K + 4, all tracked from there
+  // (the old tracks continued, the others new): 8 x-values × 2 sides. The robot at x keeps those
+  // with x_point > x; min_tracks = 10 needs 5 x-values, i.e. the robot short of the 4th value
+  // x_K + 1.75 (x_K = 0; 1.5 on the later keyframes, whose values are x_K + 0.05 …). At t = 0 the
+  // values are 0.25 … 3.75: the capture at 1.8 s keeps 1.75 … 3.75 minus 1.75, 8 tracks < 10, so the
+  // tracker votes at last = 1.7 s, where 10 tracks (1.75 … 3.75) match the origin: 10 factors.
+  // From 1.7 the values are 1.75 … 5.25: the capture at 3.3 keeps 3.75 … 5.25 (8 tracks): keyframe
+  // at 3.2 with the 10 tracks 3.25 … 5.25. From then on every 1.5 s: keyframes 0, 1.7, 3.2, 4.7,
+  // 6.2, 7.7, 9.2 for a 10 s run, 10 factors each.
+  for (bool keep_odometry : {true, false}) {
+    INFO((keep_odometry ? "with" : "without") << " the odometry factors");
+    Estimator est(params());
+    drive(est, 10.0);
+    REQUIRE(est.tree().check().ok());
+    const std::vector<double> kf = keyframeStamps(est);
+    INFO([&] { std::string s; for (double x : kf) s += std::to_string(x) + " "; return s; }());
+    REQUIRE(kf.size() == 7);
+    const double expected[] = {0.0, 1.7, 3.2, 4.7, 6.2, 7.7, 9.2};
+    for (std::size_t i = 0; i < kf.size(); ++i) CHECK(kf[i] == Approx(expected[i]).margin(1e-9));
+    const auto& tr = est.processorOf<"points">();
+    CHECK(tr.stats().keyframes_voted == 6);
+    CHECK(tr.trackerStats().factors == 60);
+    CHECK(est.tree().factors<PointFeature2d>().size() == 60);
+    CHECK(factorsPerKeyframe(est) == std::vector<std::size_t>{0, 10, 10, 10, 10, 10, 10});
+    // The odometry split its buffer at each voted keyframe (0.1 s in its past): one factor per gap.
+    CHECK(est.tree().factors<Odom2dProcessor::Factor>().size() == 6);
+    // The track matrix holds origin and last only (incoming became last): the 16 tracks of the
+    // origin keyframe at 9.2 s (9.25 … 12.75), 12 of which last (10.0 s) continues (10.25 … 12.75);
+    // its 13.25 and 13.75 start no track before a keyframe.
+    CHECK(tr.trackMatrix().numCaptures() == 2);
+    CHECK(tr.trackMatrix().numTracks() == 16);
+    CHECK(tr.trackerStats().tracks_alive == 12);
+
+    // Start every keyframe but the first away from the truth, optionally drop the odometry, solve.
+    if (!keep_odometry) {
+      std::vector<tree::NodeRef> odom;
+      est.tree().factors<Odom2dProcessor::Factor>().forEach([&](auto h, auto&) { odom.push_back(Estimator::TreeT::ref(h)); });
+      for (const auto& r : odom) REQUIRE(est.tree().remove(r));
+      REQUIRE(est.tree().factors<Odom2dProcessor::Factor>().size() == 0);
+    }
+    int i = 0;
+    for (const auto& [ns, h] : est.tree().trajectory()) {
+      if (i++ == 0) continue;
+      auto& f = *est.tree().frame(h);
+      f.blocks.state.get<key::P>().setValue(lie::R2d(Eigen::Vector2d(f.blocks.state.get<key::P>().coeffs() + Eigen::Vector2d(0.3, -0.2 * i))));
+      f.blocks.state.get<key::O>().setValue(lie::SO2d(0.05 * i));
+    }
+    const SolveReport r = est.solve();
+    INFO(r.brief);
+    REQUIRE(r.solved);
+    CHECK(r.final_cost < 1e-12);
+    REQUIRE(est.tree().check().ok());
+    for (const auto& [ns, h] : est.tree().trajectory()) {
+      const auto& f = *est.tree().frame(h);
+      const auto x = truth(f.t.seconds());
+      INFO("keyframe at " << f.t.seconds());
+      CHECK((f.blocks.state.get<key::P>().coeffs() - x.p).norm() < 1e-6);
+      CHECK(std::abs(f.blocks.state.get<key::O>().value().minus(x.R)[0]) < 1e-6);
+    }
+  }
+}
+
+TEST_CASE("feature_tracker: joins the keyframes another processor makes, before or after its capture") {
+  // Odometry keyframes every second, the tracker's vote off. From the keyframe at n s the tracked
+  // values are n+0.25 … n+3.75 (8), of which the robot at n+1 keeps n+1.25 … n+3.75: 6 values, 12
+  // factors per keyframe. Points before odometry: the keyframe at n s is broadcast after the capture
+  // at n s is last (keyframeCreated closes last); odometry first: the capture finds the keyframe (joins incoming).
+  for (bool points_first : {false, true}) {
+    INFO("points first: " << points_first);
+    auto p = params();
+    std::get<0>(p.processors).vote.enabled = true;
+    std::get<0>(p.processors).vote.max_time_span = 0.999;
+    std::get<1>(p.processors).min_tracks = 0;
+    Estimator est(p);
+    drive(est, 5.0, points_first);
+    REQUIRE(est.tree().check().ok());
+    CHECK(keyframeStamps(est).size() == 6);
+    const auto& tr = est.processorOf<"points">();
+    CHECK(tr.stats().keyframes_voted == 0);
+    CHECK(tr.stats().keyframes_joined == 5);
+    CHECK(factorsPerKeyframe(est) == std::vector<std::size_t>{0, 12, 12, 12, 12, 12});
+    const SolveReport r = est.solve();
+    CHECK(r.final_cost < 1e-12);
+  }
+}
+
+TEST_CASE("feature_tracker: bad features are refused with their status and change nothing") {
+  Estimator est(params());
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  std::vector<PointObservation2d> bad{{1, Eigen::Vector2d(std::nan(""), 0.0), Eigen::Matrix2d::Identity()}};
+  CHECK(est.process<"points">(at(0.0), std::span<const PointObservation2d>(bad)) == motion::Status::kNonFinite);
+  bad[0].point = Eigen::Vector2d(1.0, 0.0);
+  bad[0].covariance = -Eigen::Matrix2d::Identity();
+  CHECK(est.process<"points">(at(0.0), std::span<const PointObservation2d>(bad)) == motion::Status::kBadCovariance);
+  CHECK(est.processorOf<"points">().stats().refused == 2);
+  CHECK(est.processorOf<"points">().trackMatrix().numTracks() == 0);
+  CHECK(est.tree().check().ok());
+}
