@@ -134,10 +134,10 @@ TEST_CASE("problem: a tree-only sliding window keeps its pools and its heap flat
 }
 
 TEST_CASE("problem: the Ceres back-end's mirror stays flat over 2000 keyframes of an IMU sliding window") {
-  // A keyframe every 0.25 s, so that 2000 keyframes stay quick; a solve every 10 keyframes, so that
+  // A keyframe every 0.1 s, so that 2000 keyframes stay quick; a solve every 10 keyframes, so that
   // every keyframe is solved at least once before the window fixes it as its oldest (solving less
   // often than once per window fixes dead-reckoned keyframes, and the estimate drifts away).
-  ImuRun run(50);
+  ImuRun run(20);
   std::size_t checked = 0;
   PoolCapacity pools;
   for (int kf = 1; kf <= 2000; ++kf) {
