@@ -167,6 +167,7 @@ class LoopCloser {
     ++closure_stats_.searches;
     const Entry* best = nullptr;
     double best_similarity = 0.0;
+    TimeStamp best_t;
     for (const Entry& e : database_) {
       const auto* past = tree.frame(e.frame.template as<typename Ctx::FrameT>());
       if (past->t >= current->t || keyframesApart(tree, *past, *current) < params_.min_keyframes_apart) continue;
@@ -177,9 +178,10 @@ class LoopCloser {
               params_.max_distance)
         continue;
       ++closure_stats_.candidates;
-      if (!best || s > best_similarity) {  // the database is in time order: the oldest wins ties
+      if (!best || s > best_similarity || (s == best_similarity && past->t < best_t)) {  // the oldest wins ties
         best = &e;
         best_similarity = s;
+        best_t = past->t;
       }
     }
     if (best) close(ctx, kf, t, d, *best);
@@ -208,7 +210,7 @@ class LoopCloser {
 
   Params params_;
   std::vector<Pending> pending_;
-  std::vector<Entry> database_;  // in time order (data join keyframes as they come)
+  std::vector<Entry> database_;  // in the order data joined their keyframes
   ProcessorStats stats_;
   LoopClosureStats closure_stats_;
 };
