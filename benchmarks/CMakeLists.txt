@@ -11,3 +11,10 @@ foreach(bench lie motion)
     wolfpack_add_benchmark(${bench}_bench ${bench}_bench.cpp)
   endif()
 endforeach()
+# The whole Problem: IMU + absolute pose on the Ceres back-end; it shares tests/problem/imu_pose.hpp's
+# simulation and tests/support's counting allocator with the tests.
+if(TARGET wolfpack::ceres AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/problem_bench.cpp)
+  wolfpack_add_benchmark(problem_bench problem_bench.cpp)
+  target_link_libraries(problem_bench PRIVATE wolfpack::ceres wolfpack::plugin_imu wolfpack::plugin_absolute)
+  target_include_directories(problem_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+endif()
