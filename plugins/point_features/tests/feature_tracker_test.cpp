@@ -201,3 +201,27 @@ TEST_CASE("feature_tracker: bad features are refused with their status and chang
   CHECK(est.processorOf<"points">().trackMatrix().numTracks() == 0);
   CHECK(est.tree().check().ok());
 }
+
+TEST_CASE("feature_tracker: the time-span vote and max_new_features") {
+  // min_tracks off, max_time_span 0.95 s: the capture at origin + 1.0 s votes, the keyframe lands at
+  // last = origin + 0.9 s: keyframes 0, 0.9, 1.8, 2.7, 3.6, 4.5 in 5 s. max_new_features = 12: at
+  // t = 0 only the first 12 of the 16 visible features start tracks (x = 0.25 … 2.75, in the order the
+  // sensor lists them), so the keyframe at 0.9 matches 1.25 … 2.75: 8 factors. Later keyframes need
+  // fewer than 12 new features, so every visible point is tracked: from x_K the values in
+  // (x_K, x_K + 4] that exceed x_K + 0.9 — 1.8: 2.25 … 4.75 (12 factors), 2.7: 2.75 … 5.75 (14),
+  // 3.6: 3.75 … 6.25 (12), 4.5: 4.75 … 7.25 (12).
+  auto p = params();
+  std::get<1>(p.processors).min_tracks = 0;
+  std::get<1>(p.processors).max_time_span = 0.95;
+  std::get<1>(p.processors).max_new_features = 12;
+  Estimator est(p);
+  drive(est, 5.0);
+  REQUIRE(est.tree().check().ok());
+  const std::vector<double> kf = keyframeStamps(est);
+  REQUIRE(kf.size() == 6);
+  for (std::size_t i = 0; i < kf.size(); ++i) CHECK(kf[i] == Approx(0.9 * static_cast<double>(i)).margin(1e-9));
+  CHECK(factorsPerKeyframe(est) == std::vector<std::size_t>{0, 8, 12, 14, 12, 12});
+  CHECK(est.processorOf<"points">().stats().keyframes_voted == 5);
+  const SolveReport r = est.solve();
+  CHECK(r.final_cost < 1e-12);
+}
