@@ -18,12 +18,14 @@
 // sets no prior. applyTo() refuses a value of the wrong size or a non-positive sigma (false).
 #pragma once
 
+#include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/state/state_block.hpp>
 
 #include <Eigen/Core>
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <tuple>
