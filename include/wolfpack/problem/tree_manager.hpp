@@ -14,6 +14,11 @@
 //                   landmarks) and by the fix/prior on the oldest.
 // Memory stays bounded: removed nodes free pool slots that the next keyframe reuses.
 //
+// WARNING
+//  * The new oldest keyframe is fixed (or anchored by a prior) at its current estimate: solve at
+//    least once per window, or keyframes that were never solved get fixed at their dead-reckoned
+//    values (measured: solving every 100 keyframes with a window of 10 diverges).
+//
 // Invariants: after keyframeAdded, the tree holds at most `window` keyframes; the oldest one's
 // active blocks are fixed or carry a prior; tree.check() still holds.
 #pragma once

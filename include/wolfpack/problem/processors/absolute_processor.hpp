@@ -10,7 +10,7 @@
 // The plugin's Policy provides:
 //   using Measurement; using Factor;               // the datum; its factor (problem/factor.hpp)
 //   static std::optional<Factor> factor(const Measurement&);   // nullopt: covariance not SPD
-//   static Eigen::VectorXd vector(const Measurement&);  static Eigen::MatrixXd covariance(const Measurement&);
+//   static auto vector(const Measurement&); static auto covariance(const Measurement&);  // fixed-size Eigen: checked per datum without allocating
 //
 // Minimal use: plugins/absolute (AbsolutePoseProcessor), plugins/gnss.
 //

@@ -32,7 +32,7 @@
 //   static motion::Status check(const Observation&);   // kOk, kNonFinite, kBadCovariance
 //   static bool matches(const Observation& in_last, const Observation& in_incoming);
 //   static std::optional<Factor> factor(const Observation& in_origin, const Observation& in_last);
-//   static Eigen::VectorXd vector(const Observation&);  static Eigen::MatrixXd covariance(const Observation&);
+//   static auto vector(const Observation&); static auto covariance(const Observation&);  // fixed-size Eigen: checked per datum without allocating
 //
 // Minimal use: plugins/point_features (PointFeatureTracker):
 //   using Cam = Sensor<"points", PointFeatureSensor, PointFeatureTracker>;

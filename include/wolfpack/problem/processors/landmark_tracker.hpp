@@ -15,7 +15,7 @@
 //   static int id(const Observation&);  static int id(const Landmark&);
 //   static Landmark makeLandmark(const Observation&);
 //   static std::optional<Factor> factor(const Observation&);   // nullopt: covariance not SPD
-//   static Eigen::VectorXd vector(const Observation&);  static Eigen::MatrixXd covariance(const Observation&);
+//   static auto vector(const Observation&); static auto covariance(const Observation&);  // fixed-size Eigen: checked per datum without allocating
 //   template <class Frame, class SensorNode, class LandmarkNode>
 //   static void initialize(const Frame&, const SensorNode&, const Observation&, LandmarkNode&);
 //

@@ -20,7 +20,7 @@
 //   static double similarity(const Datum& current, const Datum& stored);
 //   static std::optional<Measurement> confirm(const Datum& current, const Datum& candidate);
 //   static std::optional<Factor> factor(const Measurement&);
-//   static Eigen::VectorXd vector(const Measurement&);  static Eigen::MatrixXd covariance(const Measurement&);
+//   static auto vector(const Measurement&); static auto covariance(const Measurement&);  // fixed-size Eigen: checked per datum without allocating
 //
 // Minimal use: plugins/relative_pose (PlaceLoopCloser):
 //   using Places = Sensor<"place", PlaceSensor, PlaceLoopCloser>;

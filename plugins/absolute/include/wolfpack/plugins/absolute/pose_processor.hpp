@@ -48,12 +48,12 @@ struct PosePolicy {
     if (!W) return std::nullopt;
     return Factor(m.p, m.R, *W);
   }
-  static Eigen::VectorXd vector(const Measurement& m) {
-    Eigen::VectorXd z(m.p.size() + m.R.coeffs().size());
+  static auto vector(const Measurement& m) {
+    Eigen::Matrix<double, Space::kDim + KeyGroup<key::O, Space>::kAmbientDim, 1> z;
     z << m.p, m.R.coeffs();
     return z;
   }
-  static Eigen::MatrixXd covariance(const Measurement& m) { return m.covariance; }
+  static const auto& covariance(const Measurement& m) { return m.covariance; }
 };
 template <class Space>
 struct PositionPolicy {
@@ -64,8 +64,8 @@ struct PositionPolicy {
     if (!W) return std::nullopt;
     return Factor(m.p, *W);
   }
-  static Eigen::VectorXd vector(const Measurement& m) { return m.p; }
-  static Eigen::MatrixXd covariance(const Measurement& m) { return m.covariance; }
+  static const auto& vector(const Measurement& m) { return m.p; }
+  static const auto& covariance(const Measurement& m) { return m.covariance; }
 };
 }  // namespace absolute
 

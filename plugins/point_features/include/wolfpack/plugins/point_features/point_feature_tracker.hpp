@@ -55,8 +55,8 @@ struct TrackerPolicy {
     if (!W) return std::nullopt;
     return Factor(in_origin.point, in_last.point, *W);
   }
-  static Eigen::VectorXd vector(const Observation& o) { return o.point; }
-  static Eigen::MatrixXd covariance(const Observation& o) { return o.covariance; }
+  static auto vector(const Observation& o) { return o.point; }
+  static const auto& covariance(const Observation& o) { return o.covariance; }
 };
 
 }  // namespace point_features

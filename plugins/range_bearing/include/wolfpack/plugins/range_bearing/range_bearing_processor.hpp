@@ -42,8 +42,8 @@ struct TrackerPolicy {
   static int id(const Observation& o) { return o.id; }
   static int id(const Landmark& l) { return l.id; }
   static Landmark makeLandmark(const Observation& o) { return Landmark{o.id}; }
-  static Eigen::VectorXd vector(const Observation& o) { return Eigen::Vector2d(o.range, o.bearing); }
-  static Eigen::MatrixXd covariance(const Observation& o) { return o.covariance; }
+  static Eigen::Vector2d vector(const Observation& o) { return Eigen::Vector2d(o.range, o.bearing); }
+  static const Eigen::Matrix2d& covariance(const Observation& o) { return o.covariance; }
   static std::optional<Factor> factor(const Observation& o) {
     const auto W = sqrtInformation(o.covariance);
     if (!W) return std::nullopt;

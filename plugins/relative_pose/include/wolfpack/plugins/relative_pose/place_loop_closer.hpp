@@ -86,8 +86,8 @@ struct LoopClosurePolicy {
     if (!W) return std::nullopt;
     return Factor(m.p, lie::SO2d(m.theta), *W);
   }
-  static Eigen::VectorXd vector(const Measurement& m) { return Eigen::Vector3d(m.p.x(), m.p.y(), m.theta); }
-  static Eigen::MatrixXd covariance(const Measurement& m) { return m.covariance; }
+  static Eigen::Vector3d vector(const Measurement& m) { return Eigen::Vector3d(m.p.x(), m.p.y(), m.theta); }
+  static const auto& covariance(const Measurement& m) { return m.covariance; }
 };
 
 }  // namespace place_ids
