@@ -10,6 +10,9 @@ if(WOLFPACK_SANITIZE)
   # the wrong address. libceres already relies on (ASan's) malloc being 16-byte aligned in this very
   # process, so the tests do the same and share its Eigen ABI.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  # The Release build checks every Jacobian against autodiff too; here the numeric check is
+  # enough, and the Jet instantiations would be a third of this build (support/jacobian_check_autodiff.hpp).
+  add_compile_definitions(WOLFPACK_TESTS_NUMERIC_JACOBIANS_ONLY=1)
 endif()
 include(${PROJECT_SOURCE_DIR}/cmake/WolfpackTesting.cmake)
 
