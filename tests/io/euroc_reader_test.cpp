@@ -1,6 +1,7 @@
 // The EuRoC readers: the real files parse completely, and every malformed input is reported with its
 // file and line, word for word.
 #include "support/data.hpp"
+#include "support/temp_files.hpp"
 
 #include <wolfpack/io/euroc.hpp>
 
@@ -12,21 +13,8 @@
 
 using namespace wolfpack;
 
-namespace {
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = std::filesystem::temp_directory_path().string() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-std::string errorOf(auto&& f) {
-  try {
-    f();
-  } catch (const io::ReadError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-}  // namespace
+using test::errorOf;
+using test::writeTemp;
 
 TEST_CASE("io: EuRoC V1_01 IMU, ground truth and sensor.yaml read completely", "[io][euroc]") {
   const auto imu = io::readEurocImu(test::dataPath("euroc_v1_01_easy/mav0/imu0/data.csv"));

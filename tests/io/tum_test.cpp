@@ -2,6 +2,7 @@
 // planetary rover's comma-separated UTM poses), stamps convert to integer ns exactly, what is written
 // reads back bit for bit, and every malformed input is reported with its file and line, word for word.
 #include "support/data.hpp"
+#include "support/temp_files.hpp"
 
 #include <wolfpack/io/tum.hpp>
 
@@ -20,28 +21,9 @@
 
 using namespace wolfpack;
 
-namespace {
-std::string writeTemp(const std::string& name, const std::string& text) {
-  const std::string path = std::filesystem::temp_directory_path().string() + "/" + name;
-  std::ofstream(path) << text;
-  return path;
-}
-template <class Error = io::ReadError>
-std::string errorOf(auto&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "no error";
-}
-std::string readAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-}  // namespace
+using test::errorOf;
+using test::readAll;
+using test::writeTemp;
 
 TEST_CASE("io: TUM files of EuRoC V1_01 and of the planetary rover read completely", "[io][tum]") {
   const auto gt = io::readTum(test::dataPath("euroc_v1_01_easy/groundtruth_V1_01_easy_tum_fullrate.txt"));
