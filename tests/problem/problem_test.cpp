@@ -134,6 +134,15 @@ TEST_CASE("problem: bad data is refused with its status and changes nothing") {
   m.p = Eigen::Vector2d(std::nan(""), 0);
   CHECK(est.process<"fix">(at(0.1), m) == motion::Status::kNonFinite);
   CHECK(est.tree().numFrames() == 1);
+  // A fix (waiting for a keyframe at 0.1 s); the same reading again, or an older one, would count twice.
+  PoseMeasurement<Space2d> good;
+  good.covariance = 0.01 * Eigen::Matrix3d::Identity();
+  const std::size_t factors = est.tree().factors<AbsolutePose<Space2d>>().size();
+  REQUIRE(est.process<"fix">(at(0.1), good) == motion::Status::kOk);
+  CHECK(est.process<"fix">(at(0.1), good) == motion::Status::kDuplicate);
+  CHECK(est.process<"fix">(at(0.0), good) == motion::Status::kOutOfOrder);
+  CHECK(est.tree().factors<AbsolutePose<Space2d>>().size() == factors);
+  CHECK(est.processor<2>().stats().refused == 3);
   CHECK(est.tree().check().ok());
   motion::Pose2<double> x;
   REQUIRE(est.state(at(0.1), x));

@@ -12,6 +12,9 @@
 //   static std::optional<Factor> factor(const Measurement&);   // nullopt: covariance not SPD
 //   static auto vector(const Measurement&); static auto covariance(const Measurement&);  // fixed-size Eigen: checked per datum without allocating
 //
+// A datum stamped before the last accepted one is refused (kOutOfOrder), one at the same stamp too
+// (kDuplicate): a second factor from the same reading would count it twice.
+//
 // Minimal use: plugins/absolute (AbsolutePoseProcessor), plugins/gnss.
 //
 // Invariants: one capture, one feature and one factor per joined datum; nothing is joined twice.
@@ -63,6 +66,11 @@ class AbsoluteProcessor {
       ++stats_.refused;
       return motion::Status::kBadCovariance;
     }
+    if (stats_.processed > 0 && t <= last_) {
+      ++stats_.refused;
+      return t < last_ ? motion::Status::kOutOfOrder : motion::Status::kDuplicate;
+    }
+    last_ = t;
     ++stats_.processed;
     auto& tree = ctx.tree();
     auto kf = tree.frameNear(t, timeTolerance());
@@ -138,6 +146,7 @@ class AbsoluteProcessor {
   Params params_;
   std::array<Pending, kPending> pending_{};
   std::size_t count_ = 0;
+  TimeStamp last_{};  // the newest accepted datum's stamp
   ProcessorStats stats_;
 };
 
