@@ -1,5 +1,8 @@
 wolfpack_add_test(problem_tests SOURCES composition_test.cpp)
 
+# The profiler: its own executable, since its test counts heap allocations (counting_allocator.hpp).
+wolfpack_add_test(problem_profiler_tests SOURCES profiler_test.cpp)
+
 # Compile-fail tests: each misuse must be refused with its message (the messages are API too).
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(_cf_flags -std=c++20 -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_SOURCE_DIR}/tests)
