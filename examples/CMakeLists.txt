@@ -20,3 +20,20 @@ if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
       PASS_REGULAR_EXPRESSION "after solving.*landmark 2: position error 0\\.0[0-4]")
   endif()
 endif()
+
+# The paper's GNSS + IMU application (README's main command): examples/imu_gnss/.
+if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
+  add_executable(imu_gnss imu_gnss/imu_gnss.cpp)
+  target_link_libraries(imu_gnss PRIVATE wolfpack::ceres wolfpack::json wolfpack::plugin_imu wolfpack::plugin_gnss)
+  target_compile_definitions(imu_gnss PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  wolfpack_warnings(imu_gnss)
+endif()
+if(TARGET imu_gnss AND WOLFPACK_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)  # its imported targets are per directory
+  wolfpack_add_test(example_imu_gnss_tests SOURCES imu_gnss/imu_gnss_test.cpp
+                    LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_imu wolfpack::plugin_gnss)
+  target_compile_definitions(example_imu_gnss_tests PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  add_test(NAME "examples: imu_gnss runs its simulated default" COMMAND imu_gnss --quiet)
+  set_tests_properties("examples: imu_gnss runs its simulated default" PROPERTIES
+    PASS_REGULAR_EXPRESSION "leaving the window: +RMSE 0\\.0[0-9]")
+endif()

@@ -1,0 +1,89 @@
+// The imu_gnss example's runs, with bounds measured on this machine type (each bound's measured
+// value and margin beside it; commands in the session note): the simulated default flight, and
+// EuRoC V1_01 (real IMU, fixes from the ground truth: 5 Hz, σ = 0.2 m, lever arm (0.12, −0.08, 0.10)
+// m, seed 42) clean, with 5 % gross outliers, and with a 20 s outage plus bad data.
+#include "imu_gnss.hpp"
+#include "support/catch_check.hpp"  // after imu_gnss.hpp (Ceres, glog)
+#include "support/data.hpp"
+
+#include <wolfpack/problem/problem_json.hpp>
+
+#include <catch2/catch.hpp>
+
+using namespace wolfpack;
+namespace ig = wolfpack::examples::imu_gnss;
+
+namespace {
+ig::Estimator::Params defaults() { return loadProblemParams<ig::Estimator>(WOLFPACK_EXAMPLES_DIR "/imu_gnss/imu_gnss.json"); }
+
+ig::Inputs eurocV101() {
+  const std::string dir = test::dataPath("euroc_v1_01_easy");
+  return ig::euroc(dir, "groundtruth_V1_01_easy_fullstate_20hz.csv");
+}
+
+Eigen::Vector3d accError(const ig::Report& r) { return r.bias.head<3>() - r.bias_truth->head<3>(); }
+Eigen::Vector3d gyroError(const ig::Report& r) { return r.bias.tail<3>() - r.bias_truth->tail<3>(); }
+}  // namespace
+
+TEST_CASE("imu_gnss: the simulated default flight tracks the truth and the biases", "[example][imu_gnss]") {
+  const ig::Report r = ig::run(ig::simulatedFlight(), defaults());
+  INFO("online " << r.online.rmse() << " at exit " << r.at_exit.rmse() << " acc " << accError(r).transpose()
+                 << " gyro " << gyroError(r).transpose());
+  CHECK(r.failed_solves == 0);
+  CHECK(r.keyframes == 301);              // a keyframe per fix (5 Hz, 60 s) and the first
+  CHECK(r.online.rmse() < 0.25);          // measured 0.165 m
+  CHECK(r.at_exit.rmse() < 0.13);         // measured 0.089 m (fix σ 0.2 m)
+  CHECK(r.at_exit_yaw_deg.rmse() < 2.0);  // measured 1.01°
+  CHECK(accError(r).norm() < 0.05);       // measured 0.016 m/s²
+  CHECK(gyroError(r).norm() < 0.005);     // measured 0.0019 rad/s
+}
+
+TEST_CASE("imu_gnss: EuRoC V1_01, clean and with 5 % outliers", "[example][imu_gnss][data]") {
+  ig::Inputs in = eurocV101();
+  const ig::Report clean = ig::run(in, defaults());
+  INFO("online " << clean.online.rmse() << " at exit " << clean.at_exit.rmse() << " acc "
+                 << accError(clean).transpose() << " gyro " << gyroError(clean).transpose());
+  CHECK(clean.failed_solves == 0);
+  CHECK(clean.fixes == 724);
+  CHECK(clean.online.rmse() < 0.25);       // measured 0.171 m (GTSAM iSAM2, same inputs: ~0.16 m)
+  CHECK(clean.at_exit.rmse() < 0.15);      // measured 0.107 m (iSAM2 smoothed: ~0.08 m)
+  CHECK(clean.at_exit.max < 0.35);         // measured 0.234 m
+  CHECK(accError(clean).norm() < 0.15);    // measured 0.068 m/s²
+  CHECK(gyroError(clean).norm() < 0.05);   // measured 0.027 rad/s (x is the weak axis)
+  CHECK(std::abs(gyroError(clean).z()) < 0.02);  // measured 0.009 rad/s
+
+  ig::Perturbation outliers_5;
+  outliers_5.outlier_fraction = 0.05;
+  ig::perturb(in, outliers_5);
+  REQUIRE(in.outliers == 36);
+  const ig::Report outliers = ig::run(in, defaults());
+  INFO("with outliers: online " << outliers.online.rmse() << " at exit " << outliers.at_exit.rmse());
+  CHECK(outliers.at_exit.rmse() < 1.5 * clean.at_exit.rmse());  // the bound; measured ×1.01
+  CHECK(outliers.online.rmse() < 1.5 * clean.online.rmse());    // measured ×1.11
+}
+
+TEST_CASE("imu_gnss: EuRoC V1_01 through a 20 s outage, with bad data counted", "[example][imu_gnss][data]") {
+  ig::Inputs in = eurocV101();
+  ig::Perturbation p;
+  p.outage_start = 60.0;
+  p.outage_seconds = 20.0;
+  p.bad_data = true;
+  ig::perturb(in, p);
+  ig::RunOptions opt;
+  opt.perturbation = p;
+  const ig::Report r = ig::run(in, defaults(), opt);
+  INFO("outage " << r.outage.rmse() << " / " << r.outage.max << ", after " << r.after_outage.rmse());
+  CHECK(r.failed_solves == 0);
+  CHECK(r.fixes == 624);                  // 100 fixes fall in the outage
+  CHECK(r.outage.n == 40);                // the IMU's keyframes every 0.5 s carry the estimate through it
+  CHECK(r.outage.max < 3.0);              // measured 1.02 m: IMU alone for 20 s
+  CHECK(r.after_outage.rmse() < 0.25);    // measured 0.160 m: recovered
+  // Every bad datum is refused with its status and counted (run()'s schedule: 14 IMU NaN + 14
+  // stale, 12 repeated + 12 NaN fixes); the 0.1 s IMU gaps are integrated.
+  using S = motion::Status;
+  CHECK(r.refused.imu.at(S::kNonFinite) == 14);
+  CHECK(r.refused.imu.at(S::kOutOfOrder) == 14);
+  CHECK(r.refused.gnss.at(S::kDuplicate) == 12);
+  CHECK(r.refused.gnss.at(S::kNonFinite) == 12);
+  CHECK(r.imu_gaps == 5);
+}
