@@ -54,7 +54,8 @@ constexpr const char* kHello = R"({
   },
   "solver": {"max_iterations": 50, "function_tolerance": 1e-8, "gradient_tolerance": 1e-10,
              "parameter_tolerance": 1e-8, "max_solver_time": 1e6, "linear_solver": "sparse_normal_cholesky",
-             "num_threads": 1, "threaded": false, "check_gradients": false},
+             "num_threads": 1, "threaded": false, "check_gradients": false, "trust_region": "dogleg",
+             "initial_trust_region_radius": 1e8},
   "map": [],
   "prune_empty_parents": false
 })";
@@ -139,6 +140,8 @@ TEST_CASE("problem json: the hello world file equals the hand-filled parameters,
   CHECK(p.backend.num_threads == h.backend.num_threads);
   CHECK(p.backend.threaded == h.backend.threaded);
   CHECK(p.backend.check_gradients == h.backend.check_gradients);
+  CHECK(p.backend.trust_region == "dogleg");  // not hello's defaults: these two are read, not kept
+  CHECK(p.backend.initial_trust_region_radius == 1e8);
   CHECK(p.map.empty());
   CHECK(p.prune_empty_parents == h.prune_empty_parents);
 

@@ -45,7 +45,8 @@
 //             DualRateWindow the same and {"recent", "rate"}
 //   <backend> CeresBackend   {"max_iterations", "function_tolerance", "gradient_tolerance",
 //                             "parameter_tolerance", "max_solver_time", "linear_solver", "num_threads",
-//                             "threaded", "check_gradients"}; linear_solver one of "sparse_normal_cholesky",
+//                             "threaded", "check_gradients", "trust_region", "initial_trust_region_radius"};
+//                             linear_solver one of "sparse_normal_cholesky",
 //                             "dense_qr", "dense_normal_cholesky", "dense_schur", "sparse_schur"
 // The rules (units, ranges) are those written next to each field in its struct; docs/json.md has a
 // whole file.
@@ -406,6 +407,9 @@ void readParams(params::Reader& r, P& p) {
   p.linear_solver = r.optional("linear_solver", p.linear_solver,
                                params::oneOf({"sparse_normal_cholesky", "dense_qr", "dense_normal_cholesky",
                                               "dense_schur", "sparse_schur"}));
+  p.trust_region = r.optional("trust_region", p.trust_region, params::oneOf({"levenberg_marquardt", "dogleg"}));
+  p.initial_trust_region_radius =
+      r.optional("initial_trust_region_radius", p.initial_trust_region_radius, params::positive());
   p.num_threads = r.optional("num_threads", p.num_threads, params::positive());
   p.threaded = r.optional("threaded", p.threaded);
   p.check_gradients = r.optional("check_gradients", p.check_gradients);

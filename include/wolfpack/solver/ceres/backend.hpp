@@ -36,6 +36,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -105,6 +106,12 @@ struct BackendParams {
   double parameter_tolerance = 1e-8;
   double max_solver_time = 1e6;  // [s]
   std::string linear_solver = "sparse_normal_cholesky";  // or dense_qr, dense_schur, sparse_schur, dense_normal_cholesky
+  std::string trust_region = "levenberg_marquardt";      // or dogleg
+  // Ceres' default. A warm-started incremental solve wants it large (1e8 and up): the damping is
+  // diag(JᵀJ)/radius, and a stiff prior or bias random walk makes that diagonal huge along
+  // directions the data constrain weakly, so a small radius crawls along them (measured:
+  // imu_gnss, docs/solver.md).
+  double initial_trust_region_radius = 1e4;
   int num_threads = 1;
   bool threaded = false;  // solve on the back-end's own thread (startSolve/poll)
   bool check_gradients = false;  // Ceres compares every Jacobian with finite differences (slow; debugging)
@@ -347,6 +354,9 @@ class Engine {
       o.max_solver_time_in_seconds = params_.max_solver_time;
       o.num_threads = params_.num_threads;
       o.linear_solver_type = linearSolver(params_.linear_solver);
+      o.trust_region_strategy_type = params_.trust_region == "dogleg" ? ::ceres::DOGLEG : ::ceres::LEVENBERG_MARQUARDT;
+      o.initial_trust_region_radius = params_.initial_trust_region_radius;
+      o.max_trust_region_radius = std::max(o.max_trust_region_radius, o.initial_trust_region_radius);
       o.sparse_linear_algebra_library_type = ::ceres::SUITE_SPARSE;
       o.logging_type = ::ceres::SILENT;
       o.check_gradients = params_.check_gradients;
