@@ -15,7 +15,7 @@
 # .ci/run runs command (b) exactly as the README writes it.
 set -euo pipefail
 
-MAIN_EXAMPLE=hello_wolfpack  # the README's main example (examples/<name>.cpp): change it here, nowhere else
+MAIN_EXAMPLE=imu_gnss  # the README's main example (examples/<name>.cpp or examples/<name>/<name>.cpp): change it here, nowhere else
 
 PACKAGES=(cmake g++ libeigen3-dev libceres-dev libsuitesparse-dev catch2 nlohmann-json3-dev libbenchmark-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
@@ -62,7 +62,8 @@ install_packages() {
 timed "$mode.packages" install_packages
 
 if [ "$mode" = example ]; then
-  [ -f "examples/$MAIN_EXAMPLE.cpp" ] || { echo "the main example examples/$MAIN_EXAMPLE.cpp does not exist" >&2; exit 1; }
+  [ -f "examples/$MAIN_EXAMPLE.cpp" ] || [ -f "examples/$MAIN_EXAMPLE/$MAIN_EXAMPLE.cpp" ] ||
+    { echo "the main example examples/$MAIN_EXAMPLE(.cpp|/$MAIN_EXAMPLE.cpp) does not exist" >&2; exit 1; }
   timed example.configure cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DWOLFPACK_BUILD_EXAMPLES=ON
   timed example.build cmake --build "$build" -j "$jobs" --target "$MAIN_EXAMPLE"
   timed example.run "$build/examples/$MAIN_EXAMPLE"
