@@ -10,6 +10,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <string>
+
 using namespace wolfpack;
 namespace ig = wolfpack::examples::imu_gnss;
 
@@ -36,6 +39,21 @@ TEST_CASE("imu_gnss: the simulated default flight tracks the truth and the biase
   CHECK(r.at_exit_yaw_deg.rmse() < 2.0);  // measured 1.01°
   CHECK(accError(r).norm() < 0.05);       // measured 0.015 m/s²
   CHECK(gyroError(r).norm() < 0.005);     // measured 0.0022 rad/s
+}
+
+TEST_CASE("imu_gnss: fixes written to CSV replay the run exactly", "[example][imu_gnss]") {
+  ig::Inputs in = ig::simulatedFlight(20.0);
+  const ig::Report first = ig::run(in, defaults());
+  const std::string path = std::filesystem::temp_directory_path().string() + "/wp_imu_gnss_fixes.csv";
+  io::writePositionFixes(path, in.fixes);
+  in.fixes = io::readPositionFixes(path);
+  const ig::Report replay = ig::run(in, defaults());
+  REQUIRE(replay.trajectory.size() == first.trajectory.size());
+  for (auto a = first.trajectory.begin(), b = replay.trajectory.begin(); a != first.trajectory.end(); ++a, ++b) {
+    CHECK(a->first == b->first);
+    CHECK(a->second.p == b->second.p);  // bit for bit
+  }
+  CHECK(replay.bias == first.bias);
 }
 
 TEST_CASE("imu_gnss: EuRoC V1_01, clean and with 5 % outliers", "[example][imu_gnss][data]") {
