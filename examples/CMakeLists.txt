@@ -30,7 +30,7 @@ if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
 endif()
 if(TARGET imu_gnss AND WOLFPACK_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)  # its imported targets are per directory
-  wolfpack_add_test(example_imu_gnss_tests SOURCES imu_gnss/imu_gnss_test.cpp
+  wolfpack_add_test(example_imu_gnss_tests SOURCES imu_gnss/imu_gnss_test.cpp imu_gnss/rover_test.cpp
                     LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_imu wolfpack::plugin_gnss)
   target_compile_definitions(example_imu_gnss_tests PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_test(NAME "examples: imu_gnss runs its simulated default" COMMAND imu_gnss --quiet)

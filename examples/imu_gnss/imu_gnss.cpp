@@ -4,6 +4,7 @@
 //
 // Usage: imu_gnss [options]
 //   (no data option)        a built-in simulated 60 s flight (deterministic seeds)
+//   --rover DIR             canada_planetary_rover (real IMU + GNSS; use --params imu_gnss_rover.json)
 //   --euroc DIR             EuRoC V1_01 (e.g. ../shared/data/euroc_v1_01_easy): the real IMU, fixes
 //                           made from the 20 Hz full-state ground truth (see --rate/--sigma/--lever/--seed)
 //   --fixes FILE            replay fixes from a CSV `t_ns,x,y,z,sigma` (local ENU frame, metres)
@@ -19,6 +20,7 @@
 //                           window.dot (the final window's factor graph) and tree.txt
 //   --quiet                 no progress line
 #include "imu_gnss.hpp"
+#include "rover.hpp"
 
 #include <wolfpack/problem/problem_json.hpp>
 #include <wolfpack/tree/tree_dot.hpp>
@@ -39,7 +41,7 @@ namespace ig = wolfpack::examples::imu_gnss;
 namespace {
 
 struct Cli {
-  std::string euroc, fixes_in, fixes_out, params = WOLFPACK_EXAMPLES_DIR "/imu_gnss/imu_gnss.json", out, init;
+  std::string euroc, rover, fixes_in, fixes_out, params = WOLFPACK_EXAMPLES_DIR "/imu_gnss/imu_gnss.json", out, init;
   ig::FixSynthesis synth;
   ig::Perturbation perturb;
   bool quiet = false;
@@ -73,6 +75,7 @@ Cli parse(int argc, char** argv) {
       return argv[++i];
     };
     if (a == "--euroc") c.euroc = value();
+    else if (a == "--rover") c.rover = value();
     else if (a == "--fixes") c.fixes_in = value();
     else if (a == "--write-fixes") c.fixes_out = value();
     else if (a == "--params") c.params = value();
@@ -166,7 +169,8 @@ void summary(const ig::Inputs& in, const ig::Report& r, const Cli& cli) {
 
 int main(int argc, char** argv) try {
   const Cli cli = parse(argc, argv);
-  ig::Inputs in = cli.euroc.empty() ? ig::simulatedFlight(60.0, cli.synth) : ig::euroc(cli.euroc, eurocTruthFile(cli.euroc), cli.synth);
+  ig::Inputs in = !cli.rover.empty() ? ig::planetaryRover(cli.rover)
+                 : cli.euroc.empty() ? ig::simulatedFlight(60.0, cli.synth) : ig::euroc(cli.euroc, eurocTruthFile(cli.euroc), cli.synth);
   if (!cli.fixes_in.empty()) {
     in.fixes = io::readPositionFixes(cli.fixes_in);
     in.lever.reset();  // unknown: someone else's fixes
@@ -194,6 +198,18 @@ int main(int argc, char** argv) try {
   const ig::Report r = ig::run(in, loadProblemParams<ig::Estimator>(cli.params), opt);
   if (!cli.quiet) std::fprintf(stderr, "\r        \r");
   summary(in, r, cli);
+  if (!cli.rover.empty()) {  // canada_planetary_rover: no truth; fix residuals and the reference poses
+    const ig::RoverFigures f = ig::roverFigures(in, r, ig::roverReference(cli.rover));
+    const Eigen::Vector3d& p0 = in.initial->p;
+    std::printf("  first frame from the data: p %.2f %.2f %.2f m, yaw %.1f deg\n", p0.x(), p0.y(), p0.z(),
+                std::atan2(in.initial->q.toRotationMatrix()(1, 0), in.initial->q.toRotationMatrix()(0, 0)) * 180 / 3.14159265358979);
+    std::printf("  fix residuals |z - (p + R l)|, keyframes as they left the window: median %.2f m, p95 %.2f m, max %.2f m"
+                " (%zu fixes); rms E/N/U %.2f %.2f %.2f m\n", f.fix_median, f.fix_p95, f.fix_max, f.fixes,
+                f.fix_rms_enu.x(), f.fix_rms_enu.y(), f.fix_rms_enu.z());
+    std::printf("  distance to the reference poses (global-pose-utm.txt in ENU): median %.2f m (horizontal %.2f m), max %.2f m,"
+                " last %.2f m (%zu keyframes); heading minus the reference's: median %+.1f deg, |.| median %.1f deg\n",
+                f.ref_median, f.ref_horizontal_median, f.ref_max, f.ref_final, f.keyframes, f.ref_yaw_median_deg, f.ref_yaw_abs_median_deg);
+  }
   if (!cli.out.empty()) {
     io::writeTum(cli.out + "/trajectory.tum", ig::tumOf(r));
     if (!in.truth.empty()) {

@@ -67,6 +67,7 @@ struct Inputs {
   std::optional<Eigen::Vector3d> lever;                // the lever arm that made the fixes
   std::optional<motion::ImuParams<double>> imu_noise;  // the sensor's own noise figures
   std::size_t outliers = 0;                            // fixes replaced by perturb()
+  std::optional<io::EurocState> initial;               // the first frame's value when there is no truth (P, V, O)
 };
 
 struct FixSynthesis {
@@ -311,6 +312,7 @@ inline Report run(const Inputs& in, Estimator::Params params, const RunOptions& 
   using Clock = std::chrono::steady_clock;
   if (in.imu.empty()) throw std::invalid_argument("imu_gnss: no IMU samples");
   if (opt.init_from_truth && !in.truth.empty()) initializeFromTruth(params, io::interpolate(in.truth, in.imu.front().t));
+  if (in.initial) initializeFromTruth(params, *in.initial);
   if (in.imu_noise) std::get<0>(params.processors).model = motion::Imu<double>(*in.imu_noise);
   Estimator est(params);
   Report r;
