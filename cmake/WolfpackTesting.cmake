@@ -1,9 +1,41 @@
 # wolfpack_add_test(<name> SOURCES <files...> [LIBS <targets...>])
 # One Catch2 executable per area; every TEST_CASE becomes its own ctest entry.
 # Tests that need ../shared/data read WOLFPACK_DATA_DIR and return 4 (skip) when it is missing.
+# Precompiled header (tests/CMakeLists.txt): a test that links wolfpack::ceres, directly, through a
+# generator expression or through another target's INTERFACE_LINK_LIBRARIES, reuses
+# wolfpack_test_pch_ceres (Eigen, <ceres/ceres.h>, then Catch2: Catch2's CHECK replaces glog's, and
+# glog's include guard keeps it so); every other test reuses wolfpack_test_pch (Eigen, Catch2).
 include(Catch)
 
 set(WOLFPACK_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "The recorded datasets (shared/data)")
+
+# Whether any of the targets in ARGN links wolfpack::ceres, transitively (names inside $<...> count).
+function(_wolfpack_links_ceres out_var)
+  set(_todo ${ARGN})
+  set(_seen "")
+  while(_todo)
+    list(POP_FRONT _todo _lib)
+    string(REGEX REPLACE "^\\$<[A-Z_]+:(.*)>$" "\\1" _lib "${_lib}")  # $<TARGET_NAME_IF_EXISTS:x> -> x
+    if(_lib MATCHES "^(wolfpack::ceres|wolfpack_ceres)$")
+      set(${out_var} TRUE PARENT_SCOPE)
+      return()
+    endif()
+    if(NOT TARGET "${_lib}" OR _lib IN_LIST _seen)
+      continue()
+    endif()
+    list(APPEND _seen "${_lib}")
+    get_target_property(_aliased "${_lib}" ALIASED_TARGET)
+    if(_aliased)
+      list(APPEND _todo "${_aliased}")
+      continue()
+    endif()
+    get_target_property(_deps "${_lib}" INTERFACE_LINK_LIBRARIES)
+    if(_deps)
+      list(APPEND _todo ${_deps})
+    endif()
+  endwhile()
+  set(${out_var} FALSE PARENT_SCOPE)
+endfunction()
 
 function(wolfpack_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
@@ -11,7 +43,12 @@ function(wolfpack_add_test name)
   target_link_libraries(${name} PRIVATE wolfpack::wolfpack Catch2::Catch2WithMain ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")
-  target_precompile_headers(${name} REUSE_FROM wolfpack_test_pch)
+  _wolfpack_links_ceres(_ceres ${ARG_LIBS})
+  if(_ceres AND TARGET wolfpack_test_pch_ceres)
+    target_precompile_headers(${name} REUSE_FROM wolfpack_test_pch_ceres)
+  else()
+    target_precompile_headers(${name} REUSE_FROM wolfpack_test_pch)
+  endif()
   wolfpack_warnings(${name})
   catch_discover_tests(${name} PROPERTIES SKIP_RETURN_CODE 4 ENVIRONMENT "WOLFPACK_DATA_DIR=${WOLFPACK_DATA_DIR}")
 endfunction()

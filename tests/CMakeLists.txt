@@ -16,11 +16,25 @@ if(WOLFPACK_SANITIZE)
 endif()
 include(${PROJECT_SOURCE_DIR}/cmake/WolfpackTesting.cmake)
 
-# One precompiled header shared by every test executable (Eigen + Catch2 dominate compile time).
+# Two precompiled headers, each shared by the test executables of its kind (wolfpack_add_test picks
+# one): Eigen + Catch2, which dominate compile time, and for tests that link wolfpack::ceres the same
+# with <ceres/ceres.h> too. Its order is the point: glog (through Ceres) defines CHECK(condition), and
+# in a test that saw catch.hpp first (the plain header) glog's CHECK silently replaced Catch2's
+# (system headers: no warning) — a failing CHECK aborted the executable, a passing one was not
+# counted. Included after Ceres, catch.hpp's #define wins, and glog's include guard keeps any later
+# <ceres/...> or <glog/logging.h> from defining CHECK again. CHECK is the only macro the two share.
 add_library(wolfpack_test_pch OBJECT pch_anchor.cpp)
 target_link_libraries(wolfpack_test_pch PRIVATE wolfpack::wolfpack Catch2::Catch2)
 target_precompile_headers(wolfpack_test_pch PRIVATE <Eigen/Core> <Eigen/Geometry> <catch2/catch.hpp>)
 wolfpack_warnings(wolfpack_test_pch)
+if(TARGET wolfpack::ceres)
+  # Linked like its users, so the definitions Ceres brings (GLOG_*) match and the .gch stays valid.
+  add_library(wolfpack_test_pch_ceres OBJECT pch_anchor.cpp)
+  target_link_libraries(wolfpack_test_pch_ceres PRIVATE wolfpack::ceres Catch2::Catch2)
+  target_precompile_headers(wolfpack_test_pch_ceres PRIVATE <Eigen/Core> <Eigen/Geometry> <ceres/ceres.h>
+                                                            <catch2/catch.hpp>)
+  wolfpack_warnings(wolfpack_test_pch_ceres)
+endif()
 
 foreach(area meta lie state params motion io tree problem solver)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)

@@ -12,8 +12,6 @@
 #include <cstdlib>
 #include <vector>
 
-#include "solver/catch_after_ceres.hpp"
-
 namespace wolfpack::test {
 namespace {
 

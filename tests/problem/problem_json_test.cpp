@@ -10,7 +10,6 @@
 #include <string>
 
 #include "params/error_text.hpp"
-#include "solver/catch_after_ceres.hpp"
 
 namespace wolfpack::test {
 namespace {

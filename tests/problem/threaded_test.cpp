@@ -6,8 +6,6 @@
 #include <chrono>
 #include <thread>
 
-#include "solver/catch_after_ceres.hpp"
-
 namespace wolfpack::test {
 namespace {
 

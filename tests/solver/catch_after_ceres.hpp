@@ -1,9 +1,10 @@
-// tests/solver/catch_after_ceres.hpp — include LAST in a test that includes Ceres headers.
+// tests/solver/catch_after_ceres.hpp — Catch2's CHECK back after glog's (obsolete; kept while included).
 //
-// Ceres's manifold.h, sized_cost_function.h, problem.h … include glog, whose CHECK(cond) replaces
-// Catch2's CHECK without a warning (system header): a failing check then aborts the whole test
-// executable instead of being reported. This restores Catch2's CHECK after glog has been seen
-// (glog's include guard keeps later includes from redefining it again).
+// glog (through <ceres/ceres.h>) defines CHECK(condition) too. A test that links wolfpack::ceres now
+// gets the Ceres precompiled header (tests/CMakeLists.txt: Eigen, <ceres/ceres.h>, then catch.hpp),
+// so Catch2's CHECK is already the one in force and glog's include guard keeps it; this header is then
+// a no-op. It stays only while tests still include it (tests/problem/problem_test.cpp); new tests
+// need not, and it can go with its last include.
 #pragma once
 
 #include <catch2/catch.hpp>

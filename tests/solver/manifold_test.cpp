@@ -17,8 +17,6 @@
 #include <tuple>
 #include <vector>
 
-#include "solver/catch_after_ceres.hpp"  // last: glog's CHECK must not replace Catch2's
-
 using namespace wolfpack;
 using namespace wolfpack::test;
 namespace cb = wolfpack::ceres_backend;

@@ -25,8 +25,6 @@
 #include <string>
 #include <vector>
 
-#include "solver/catch_after_ceres.hpp"  // last: glog's CHECK must not replace Catch2's
-
 using namespace wolfpack;
 using namespace wolfpack::test;
 namespace cb = wolfpack::ceres_backend;

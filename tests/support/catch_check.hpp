@@ -1,9 +1,10 @@
-// tests/support/catch_check.hpp — Catch2's CHECK back after glog's.
+// tests/support/catch_check.hpp — Catch2's CHECK back after glog's (obsolete; kept while included).
 //
-// glog (through <ceres/ceres.h>) defines CHECK(condition) too, and the precompiled header has
-// already included catch.hpp, so the later #include <catch2/catch.hpp> is a no-op and glog's CHECK
-// wins: a failing CHECK then aborts the executable instead of being reported (and passing ones are
-// not counted). Include this after the Ceres-including headers of a test.
+// glog (through <ceres/ceres.h>) defines CHECK(condition) too. A test that links wolfpack::ceres now
+// gets the Ceres precompiled header (tests/CMakeLists.txt: Eigen, <ceres/ceres.h>, then catch.hpp),
+// so Catch2's CHECK is already the one in force and glog's include guard keeps it; this header is then
+// a no-op. It stays only because tests still include it (examples/imu_gnss/rover_test.cpp); new
+// tests need not, and it can go with its last include.
 #pragma once
 
 #include <catch2/catch.hpp>

@@ -17,8 +17,6 @@
 #include <cmath>
 #include <limits>
 
-#include "solver/catch_after_ceres.hpp"  // last: glog's CHECK must not replace Catch2's
-
 using namespace wolfpack;
 namespace cb = wolfpack::ceres_backend;
 

@@ -27,8 +27,6 @@
 #include <type_traits>
 #include <vector>
 
-#include "solver/catch_after_ceres.hpp"  // last: glog's CHECK must not replace Catch2's
-
 using namespace wolfpack;
 using namespace wolfpack::test;
 using gnss::FixFactor;

@@ -16,8 +16,6 @@
 #include <string>
 #include <vector>
 
-#include "solver/catch_after_ceres.hpp"  // last: glog's CHECK must not replace Catch2's
-
 using namespace wolfpack;
 
 namespace {

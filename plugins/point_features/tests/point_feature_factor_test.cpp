@@ -21,8 +21,6 @@
 #include <random>
 #include <vector>
 
-#include "solver/catch_after_ceres.hpp"  // last: glog's CHECK must not replace Catch2's
-
 using namespace wolfpack;
 using namespace wolfpack::test;
 

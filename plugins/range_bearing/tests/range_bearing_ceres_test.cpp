@@ -24,8 +24,6 @@
 #include <random>
 #include <vector>
 
-#include "solver/catch_after_ceres.hpp"  // last: glog's CHECK must not replace Catch2's
-
 using namespace wolfpack;
 using wolfpack::test::range_bearing::Scene;
 namespace cb = wolfpack::ceres_backend;

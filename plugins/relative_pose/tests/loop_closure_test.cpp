@@ -14,8 +14,6 @@
 #include <optional>
 #include <vector>
 
-#include "solver/catch_after_ceres.hpp"  // last: glog's CHECK must not replace Catch2's
-
 using namespace wolfpack;
 
 namespace {
