@@ -162,7 +162,8 @@ void summary(const ig::Inputs& in, const ig::Report& r, const Cli& cli) {
   std::printf("  profile (wall time per call):\n%s", r.profile.c_str());
   printRefusals("IMU", r.refused.imu);
   printRefusals("GNSS", r.refused.gnss);
-  std::printf("  IMU gaps integrated: %zu; fixes too late for any keyframe: %zu\n", r.imu_gaps, r.fixes_late);
+  std::printf("  IMU gaps: %zu (%zu longer than max_gap: the motion chain restarted); fixes too late for any keyframe: %zu\n",
+              r.imu_gaps, r.imu_restarts, r.fixes_late);
 }
 
 }  // namespace
@@ -194,7 +195,7 @@ int main(int argc, char** argv) try {
     };
   }
   std::printf("imu_gnss: %s; parameters %s; first frame from the %s\n", in.name.c_str(), cli.params.c_str(),
-              opt.init_from_truth ? "ground truth" : "parameters");
+              in.initial ? "data (rover.hpp)" : opt.init_from_truth ? "ground truth" : "parameters");
   const ig::Report r = ig::run(in, loadProblemParams<ig::Estimator>(cli.params), opt);
   if (!cli.quiet) std::fprintf(stderr, "\r        \r");
   summary(in, r, cli);

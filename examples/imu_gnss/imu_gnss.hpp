@@ -270,7 +270,8 @@ struct Report {
   double data_seconds = 0, wall_seconds = 0;
   double realtimeFactor() const { return wall_seconds > 0 ? data_seconds / wall_seconds : 0; }
   Refusals refused;
-  std::size_t imu_gaps = 0;                        // steps longer than 1.5 nominal periods, integrated
+  std::size_t imu_gaps = 0;                        // steps longer than 1.5 nominal periods
+  std::size_t imu_restarts = 0;                    // of them, longer than max_gap: the chain restarted
   std::size_t outliers = 0;
   std::size_t fixes_late = 0;
   std::map<std::int64_t, KeyframeEstimate> trajectory;  // every keyframe, as it left the window (or now)
@@ -362,11 +363,12 @@ inline Report run(const Inputs& in, Estimator::Params params, const RunOptions& 
   const std::size_t every_percent = std::max<std::size_t>(1, in.imu.size() / 100);
   for (std::size_t k = 0; k < in.imu.size(); ++k) {
     const ImuSample& s = in.imu[k];
-    // Bad data, when asked: a 0.1 s IMU gap every 30 s (the samples are not sent), a NaN and a
-    // stale sample every 10 s, a NaN and a repeated fix every 50th fix.
+    // Bad data, when asked: a 0.1 s IMU gap every 30 s and one of 1.5 s at 120 s (the samples are
+    // not sent), a NaN and a stale sample every 10 s, a NaN and a repeated fix every 50th fix.
     if (bad.bad_data && k > 0 && k % 6000 < 20) continue;
+    if (bad.bad_data && k >= 24000 && k < 24300) continue;  // and once 1.5 s: longer than max_gap
     if (k > 0 && (s.t - in.imu[k - 1].t).ns() * 2 > nominal.ns() * 3) ++r.imu_gaps;
-    if (bad.bad_data && k > 0 && k % 6000 == 20) ++r.imu_gaps;
+    if (bad.bad_data && (k % 6000 == 20 || k == 24300)) ++r.imu_gaps;
     const auto t0 = Clock::now();
     count(r.refused.imu, est.process<"imu">(s.t, s.u));
     motion::NavState<double> x;
@@ -405,6 +407,7 @@ inline Report run(const Inputs& in, Estimator::Params params, const RunOptions& 
   r.data_seconds = (in.imu.back().t - in.imu.front().t).seconds();
   r.keyframes = est.keyframesMade();
   r.fixes_late = est.processor<1>().stats().late;
+  r.imu_restarts = est.processor<0>().stats().restarts;
   r.solve_ms = quantiles(std::move(solve_ms));
   r.imu_latency_us = quantiles(std::move(latency_us));
   std::ostringstream table;

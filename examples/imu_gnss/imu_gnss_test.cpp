@@ -3,7 +3,6 @@
 // EuRoC V1_01 (real IMU, fixes from the ground truth: 5 Hz, σ = 0.2 m, lever arm (0.12, −0.08, 0.10)
 // m, seed 42) clean, with 5 % gross outliers, and with a 20 s outage plus bad data.
 #include "imu_gnss.hpp"
-#include "support/catch_check.hpp"  // after imu_gnss.hpp (Ceres, glog)
 #include "support/data.hpp"
 
 #include <wolfpack/problem/problem_json.hpp>
@@ -97,11 +96,17 @@ TEST_CASE("imu_gnss: EuRoC V1_01 through a 20 s outage, with bad data counted", 
   CHECK(r.outage.max < 3.0);              // measured 1.18 m: IMU alone for 20 s, smoothed once fixes return
   CHECK(r.after_outage.rmse() < 0.25);    // measured 0.183 m: recovered
   // Every bad datum is refused with its status and counted (run()'s schedule: 14 IMU NaN + 14
-  // stale, 12 repeated + 12 NaN fixes); the 0.1 s IMU gaps are integrated.
+  // stale, 12 repeated + 12 NaN fixes); the four 0.1 s IMU gaps are integrated.
   using S = motion::Status;
   CHECK(r.refused.imu.at(S::kNonFinite) == 14);
   CHECK(r.refused.imu.at(S::kOutOfOrder) == 14);
   CHECK(r.refused.gnss.at(S::kDuplicate) == 12);
   CHECK(r.refused.gnss.at(S::kNonFinite) == 12);
   CHECK(r.imu_gaps == 5);
+  // The 1.5 s IMU gap (longer than max_gap) restarts the motion chain: the IMU is not lost.
+  CHECK(r.imu_restarts == 1);
+  CHECK(r.refused.imu.at(S::kGap) == 1);
+  // All but the dropped samples reached process(): k = 1…19, 6000…6019, 12000…12019, 18000…18019
+  // and 24000…24299 (the 0.1 s gap at 120 s lies inside the 1.5 s one).
+  CHECK(r.imu_samples == in.imu.size() - 19 - 3 * 20 - 300);
 }

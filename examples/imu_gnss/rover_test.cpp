@@ -4,7 +4,6 @@
 // (command: imu_gnss --rover ../shared/data/canada_planetary_rover --params examples/imu_gnss/imu_gnss_rover.json).
 #include "imu_gnss.hpp"
 #include "rover.hpp"
-#include "support/catch_check.hpp"  // after the wolfpack includes (Ceres, glog)
 #include "support/data.hpp"
 
 #include <wolfpack/problem/problem_json.hpp>

@@ -5,8 +5,6 @@
 
 #include <sstream>
 
-#include "solver/catch_after_ceres.hpp"
-
 namespace wolfpack::test {
 namespace {
 
@@ -122,8 +120,7 @@ TEST_CASE("problem: bad data is refused with its status and changes nothing") {
   CHECK(est.process<"odom">(at(0.2), Eigen::Vector3d(std::nan(""), 0, 0)) == motion::Status::kNonFinite);
   CHECK(est.process<"odom">(at(0.05), Eigen::Vector3d(0.05, 0, 0)) == motion::Status::kOutOfOrder);
   CHECK(est.process<"odom">(at(0.1), Eigen::Vector3d(0.05, 0, 0)) == motion::Status::kDuplicate);
-  CHECK(est.process<"odom">(at(5.0), Eigen::Vector3d(0.05, 0, 0)) == motion::Status::kGap);
-  CHECK(est.processor<0>().stats().refused == 4);
+  CHECK(est.processor<0>().stats().refused == 3);
   CHECK(est.processor<0>().preintegrator().size() == 1);
   std::vector<RangeBearingObservation> bad(1);
   bad[0].covariance = -Eigen::Matrix2d::Identity();
@@ -147,6 +144,26 @@ TEST_CASE("problem: bad data is refused with its status and changes nothing") {
   motion::Pose2<double> x;
   REQUIRE(est.state(at(0.1), x));
   CHECK(x.p.x() == Approx(0.05));
+}
+
+TEST_CASE("problem: a gap longer than max_gap restarts the motion chain instead of losing the sensor") {
+  Estimator est(hello::params(false));
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  REQUIRE(est.process<"odom">(at(0.1), Eigen::Vector3d(0.05, 0, 0)) == motion::Status::kOk);
+  CHECK(est.process<"odom">(at(5.0), Eigen::Vector3d(0.05, 0, 0)) == motion::Status::kGap);  // max_gap 1 s
+  // The chain so far closed at its last sample (0.1 s); a new one starts at 5 s.
+  CHECK(est.tree().numFrames() == 3);
+  CHECK(est.processor<0>().stats().restarts == 1);
+  CHECK(est.tree().frame(est.tree().lastFrame())->t == at(5.0));
+  CHECK(est.tree().factors<Odom2dProcessor::Factor>().size() == 1);  // 0 → 0.1 s only: nothing spans the gap
+  // The sensor is not lost: the next samples integrate from the new origin.
+  REQUIRE(est.process<"odom">(at(5.1), Eigen::Vector3d(0.05, 0, 0)) == motion::Status::kOk);
+  REQUIRE(est.process<"odom">(at(5.2), Eigen::Vector3d(0.05, 0, 0)) == motion::Status::kOk);
+  CHECK(est.processor<0>().preintegrator().size() == 2);
+  motion::Pose2<double> x;
+  REQUIRE(est.state(at(5.2), x));
+  CHECK(x.p.x() == Approx(0.05 + 0.1));  // the new keyframe started at the old chain's end
+  CHECK(est.tree().check().ok());
 }
 
 TEST_CASE("problem: a sliding window keeps N keyframes and anchors the new oldest (fix, or a prior)") {

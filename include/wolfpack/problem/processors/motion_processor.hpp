@@ -24,7 +24,9 @@
 //   est.process<"imu">(t, u);          // u: Model::Data (IMU: acc, gyro)
 //
 // Invariants: process() allocates nothing unless a keyframe is made; a refused sample (NaN, out of
-// order, duplicate, gap, full buffer) changes nothing and its motion::Status is returned.
+// order, duplicate, full buffer) changes nothing and its motion::Status is returned. A sample after
+// a gap longer than max_gap is refused (kGap) too, but restarts the motion chain at its stamp
+// (restartAfterGap), so the sensor is not lost for good.
 //
 // WARNING
 //  * The sensor policy must declare the calibration key: in DynamicKeys for a dynamic calibration
@@ -67,6 +69,7 @@ struct ProcessorStats {
   std::size_t splits = 0;             // buffers split at another processor's keyframe
   std::size_t late = 0;               // data or keyframes too old to be joined
   std::size_t invalid_factors = 0;    // factors not made (e.g. singular covariance)
+  std::size_t restarts = 0;           // motion chains restarted after a gap longer than max_gap
 };
 
 template <meta::FixedString Name, template <class> class ModelT, std::size_t Capacity = 1024>
@@ -119,6 +122,10 @@ class MotionProcessor {
       return motion::Status::kOk;
     }
     const motion::Status s = pre_.integrate(t, u);
+    if (s == motion::Status::kGap) [[unlikely]] {
+      restartAfterGap(ctx, t);
+      return refuse(s);
+    }
     if (s != motion::Status::kOk) return refuse(s);
     ++stats_.processed;
     while (pending_count_ > 0 && pending_[0].t <= pre_.last()) {
@@ -255,9 +262,28 @@ class MotionProcessor {
     }
   }
 
-  // Joins keyframe `frame` at t as the new origin: its capture holds the calibration block.
+  // A gap longer than max_gap ends the motion chain (a sensor that stopped and came back): the
+  // buffer so far closes at a keyframe at its last sample, keyframes waiting inside the gap can no
+  // longer be reached (late), and a new chain starts at a keyframe at t. The two chains are linked
+  // only through the other sensors' factors; the new origin's calibration carries the old estimate
+  // (with the parameters' prior sigma), so a bias is not forgotten across the gap. (A prior at the
+  // predicted state with the first frame's sigmas was tried and is worse: on EuRoC the heading
+  // turns by up to 1.5 rad in a 1.5 s gap, far outside such a prior.)
   template <class Ctx>
-  void startAt(Ctx& ctx, tree::NodeRef frame, TimeStamp t) {
+  void restartAfterGap(Ctx& ctx, TimeStamp t) {
+    ++stats_.restarts;
+    if (pre_.size() > 0)
+      if (const auto kf = ctx.createKeyframe(pre_.last(), timeTolerance())) closeAt(ctx, Ctx::TreeT::ref(kf), ctx.tree().frame(kf)->t);
+    stats_.late += pending_count_;
+    pending_count_ = 0;
+    const Calib carried = currentCalib(ctx);
+    if (const auto kf = ctx.createKeyframe(t, timeTolerance())) startAt(ctx, Ctx::TreeT::ref(kf), ctx.tree().frame(kf)->t, &carried);
+  }
+
+  // Joins keyframe `frame` at t as the new origin: its capture holds the calibration block (its
+  // first value and prior from the parameters, or `carried` as value and prior mean).
+  template <class Ctx>
+  void startAt(Ctx& ctx, tree::NodeRef frame, TimeStamp t, const Calib* carried = nullptr) {
     auto& tree = ctx.tree();
     const auto cap = tree.template addCapture<Ctx::kSensor>(frame.as<typename Ctx::FrameT>(), t);
     if (!cap) return;
@@ -266,6 +292,11 @@ class MotionProcessor {
       auto& block = tree.capture(cap)->blocks.state.template get<CalibKey>();
       constexpr std::size_t k = meta::IndexOf<CalibKey, typename meta::At<Ctx::kSensor, typename Ctx::TreeT::Composition::Sensors>::Policy::DynamicKeys>;
       static_cast<void>(ctx.sensorParams().dynamic_params[k].applyTo(block));  // first value, fixed, prior
+      if (carried) {
+        using G = typename std::remove_reference_t<decltype(block)>::Group;
+        block.setValue(G(*carried));
+        if (block.prior()) static_cast<void>(block.setPrior(block.value(), block.prior()->covariance));
+      }
       c = block.coeffs();
     } else if constexpr (kStaticCalib) {
       c = currentCalib(ctx);
