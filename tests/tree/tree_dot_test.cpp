@@ -7,7 +7,6 @@
 #include <catch2/catch.hpp>
 
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -31,26 +30,41 @@ struct Dot {
   std::vector<std::pair<std::string, std::string>> owned;  // dotted capture → frame edges
   std::vector<std::string> undeclared;                     // edge ends not declared before the edge
 };
+// The quoted name at line[pos] (a '"', a non-empty name, a '"'); pos moves past it. Empty if none.
+std::string quoted(const std::string& line, std::size_t& pos) {
+  if (pos >= line.size() || line[pos] != '"') return {};
+  const std::size_t end = line.find('"', pos + 1);
+  if (end == std::string::npos || end == pos + 1) return {};
+  std::string name = line.substr(pos + 1, end - pos - 1);
+  pos = end + 1;
+  return name;
+}
 Dot parse(const std::string& text) {
   REQUIRE(text.rfind("graph wolf {\n", 0) == 0);
   REQUIRE(text.size() >= 2);
   REQUIRE(text.substr(text.size() - 2) == "}\n");
-  static const std::regex node(R"re(^  "([^"]+)" \[(label=.*)\];$)re");
-  static const std::regex edge(R"re(^  "([^"]+)" -- "([^"]+)"( \[style=dotted\])?;$)re");
+  // Parsed by hand: <regex> trips GCC 12's -Wmaybe-uninitialized (inside std::function) in the
+  // sanitizer build's -O1, which -Werror turns into a build failure.
   Dot d;
   std::istringstream in(text);
   std::string line;
   std::getline(in, line);  // the header
   while (std::getline(in, line)) {
     if (line == "}") break;
-    std::smatch m;
-    if (std::regex_match(line, m, node)) {
-      REQUIRE(d.nodes.emplace(m[1], m[2]).second);  // each node declared once
-      d.order.push_back(m[1]);
-    } else if (std::regex_match(line, m, edge)) {
-      for (const std::string& end : {m[1].str(), m[2].str()})
+    std::size_t pos = 2;
+    const std::string a = line.rfind("  \"", 0) == 0 ? quoted(line, pos) : std::string();
+    const std::string rest = a.empty() ? std::string() : line.substr(pos);
+    if (rest.rfind(" [label=", 0) == 0 && rest.ends_with("];")) {
+      REQUIRE(d.nodes.emplace(a, rest.substr(2, rest.size() - 4)).second);  // each node declared once
+      d.order.push_back(a);
+    } else if (rest.rfind(" -- \"", 0) == 0) {
+      pos += 4;
+      const std::string b = quoted(line, pos);
+      const std::string tail = line.substr(pos);
+      if (b.empty() || (tail != ";" && tail != " [style=dotted];")) FAIL("not an edge line: " << line);
+      for (const std::string& end : {a, b})
         if (!d.nodes.count(end)) d.undeclared.push_back(end);
-      (m[3].matched ? d.owned : d.edges).emplace_back(m[1], m[2]);
+      (tail == ";" ? d.edges : d.owned).emplace_back(a, b);
     } else {
       FAIL("not a node or edge line: " << line);
     }
