@@ -18,7 +18,7 @@
 //   --bad-data              also send NaN and repeated fixes, NaN and stale IMU samples, IMU gaps
 //   --out DIR               write trajectory.tum (keyframes as they left the window), truth.tum,
 //                           window.dot (the final window's factor graph) and tree.txt
-//   --quiet                 no progress line
+//   --quiet                 no progress line (there is none when stderr is not a terminal)
 #include "imu_gnss.hpp"
 #include "rover.hpp"
 
@@ -34,6 +34,8 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+
+#include <unistd.h>  // isatty
 
 using namespace wolfpack;
 namespace ig = wolfpack::examples::imu_gnss;
@@ -183,7 +185,8 @@ int main(int argc, char** argv) try {
   ig::RunOptions opt;
   opt.init_from_truth = cli.init.empty() ? !in.truth.empty() : cli.init == "truth";
   opt.perturbation = cli.perturb;
-  if (!cli.quiet)
+  const bool show_progress = !cli.quiet && isatty(fileno(stderr));  // a log (CI) gets no \r lines
+  if (show_progress)
     opt.progress = [](double f) { std::fprintf(stderr, "\r  %3.0f %%", 100 * f); };
   if (!cli.out.empty()) {
     std::filesystem::create_directories(cli.out);
@@ -197,7 +200,7 @@ int main(int argc, char** argv) try {
   std::printf("imu_gnss: %s; parameters %s; first frame from the %s\n", in.name.c_str(), cli.params.c_str(),
               in.initial ? "data (rover.hpp)" : opt.init_from_truth ? "ground truth" : "parameters");
   const ig::Report r = ig::run(in, loadProblemParams<ig::Estimator>(cli.params), opt);
-  if (!cli.quiet) std::fprintf(stderr, "\r        \r");
+  if (show_progress) std::fprintf(stderr, "\r        \r");
   summary(in, r, cli);
   if (!cli.rover.empty()) {  // canada_planetary_rover: no truth; fix residuals and the reference poses
     const ig::RoverFigures f = ig::roverFigures(in, r, ig::roverReference(cli.rover));
