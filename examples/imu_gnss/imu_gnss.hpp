@@ -232,17 +232,19 @@ struct Quantiles {
   std::size_t n = 0;
   double median = 0, p99 = 0, max = 0;
 };
-inline Quantiles quantiles(std::vector<double> v) {
+/// The value of rank ⌊f·n⌋ (0-based, clamped to the last) of v; 0 for an empty v.
+inline double percentile(std::vector<double> v, double f) {
+  if (v.empty()) return 0;
+  const auto k = std::min(v.size() - 1, static_cast<std::size_t>(f * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+inline Quantiles quantiles(const std::vector<double>& v) {
   Quantiles q;
   q.n = v.size();
   if (v.empty()) return q;
-  auto at = [&](double f) {
-    const auto k = static_cast<std::size_t>(std::min<double>(f * static_cast<double>(v.size()), static_cast<double>(v.size() - 1)));
-    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-    return v[k];
-  };
-  q.median = at(0.5);
-  q.p99 = at(0.99);
+  q.median = percentile(v, 0.5);
+  q.p99 = percentile(v, 0.99);
   q.max = *std::max_element(v.begin(), v.end());
   return q;
 }
@@ -408,8 +410,8 @@ inline Report run(const Inputs& in, Estimator::Params params, const RunOptions& 
   r.keyframes = est.keyframesMade();
   r.fixes_late = est.processor<1>().stats().late;
   r.imu_restarts = est.processor<0>().stats().restarts;
-  r.solve_ms = quantiles(std::move(solve_ms));
-  r.imu_latency_us = quantiles(std::move(latency_us));
+  r.solve_ms = quantiles(solve_ms);
+  r.imu_latency_us = quantiles(latency_us);
   std::ostringstream table;
   prof.print(table);
   r.profile = table.str();

@@ -229,15 +229,6 @@ struct RoverFigures {
   double ref_yaw_median_deg = 0, ref_yaw_abs_median_deg = 0;  // heading minus the reference's (signed; absolute)
 };
 
-namespace rover {
-inline double nearestRank(std::vector<double> v, double f) {
-  if (v.empty()) return 0;
-  const auto k = std::min(v.size() - 1, static_cast<std::size_t>(f * static_cast<double>(v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
-}  // namespace rover
-
 inline RoverFigures roverFigures(const Inputs& in, const Report& r, const std::vector<io::TumPose>& ref, double tolerance = 0.55) {
   RoverFigures out;
   std::vector<double> res, dist, hdist, dyaw, adyaw;
@@ -258,8 +249,8 @@ inline RoverFigures roverFigures(const Inputs& in, const Report& r, const std::v
   }
   out.fixes = res.size();
   if (!res.empty()) {
-    out.fix_median = rover::nearestRank(res, 0.5);
-    out.fix_p95 = rover::nearestRank(res, 0.95);
+    out.fix_median = percentile(res, 0.5);
+    out.fix_p95 = percentile(res, 0.95);
     out.fix_max = *std::max_element(res.begin(), res.end());
     out.fix_rms_enu = (sq / static_cast<double>(res.size())).cwiseSqrt();
   }
@@ -284,11 +275,11 @@ inline RoverFigures roverFigures(const Inputs& in, const Report& r, const std::v
   }
   out.keyframes = dist.size();
   if (!dist.empty()) {
-    out.ref_median = rover::nearestRank(dist, 0.5);
+    out.ref_median = percentile(dist, 0.5);
     out.ref_max = *std::max_element(dist.begin(), dist.end());
-    out.ref_horizontal_median = rover::nearestRank(hdist, 0.5);
-    out.ref_yaw_median_deg = rover::nearestRank(dyaw, 0.5);
-    out.ref_yaw_abs_median_deg = rover::nearestRank(adyaw, 0.5);
+    out.ref_horizontal_median = percentile(hdist, 0.5);
+    out.ref_yaw_median_deg = percentile(dyaw, 0.5);
+    out.ref_yaw_abs_median_deg = percentile(adyaw, 0.5);
   }
   return out;
 }
