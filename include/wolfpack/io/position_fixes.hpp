@@ -65,15 +65,11 @@ inline void writePositionFixes(std::ostream& out, const std::vector<PositionFix>
     }
     text += '\n';
   }
-  out << text;
-  out.flush();
-  if (!out) throw WriteError("wolfpack.io.file", name, "write failed");
+  detail::writeAllOrThrow(out, text, name);
 }
 
 inline void writePositionFixes(const std::string& path, const std::vector<PositionFix>& fixes) {
-  std::ofstream out(path);
-  if (!out) throw WriteError("wolfpack.io.file", path, "cannot create file");
-  writePositionFixes(out, fixes, detail::baseName(path));
+  detail::writeFileOrThrow(path, [&](std::ostream& out, const std::string& name) { writePositionFixes(out, fixes, name); });
 }
 
 }  // namespace wolfpack::io

@@ -111,16 +111,12 @@ inline void writeTum(std::ostream& out, const std::vector<TumPose>& poses, const
     }
     text += '\n';
   }
-  out << text;
-  out.flush();
-  if (!out) throw WriteError("wolfpack.io.file", name, "write failed");
+  detail::writeAllOrThrow(out, text, name);
 }
 
 /// Writes the trajectory to `path` (created or truncated).
 inline void writeTum(const std::string& path, const std::vector<TumPose>& poses) {
-  std::ofstream out(path);
-  if (!out) throw WriteError("wolfpack.io.file", path, "cannot create file");
-  writeTum(out, poses, detail::baseName(path));
+  detail::writeFileOrThrow(path, [&](std::ostream& out, const std::string& name) { writeTum(out, poses, name); });
 }
 
 }  // namespace wolfpack::io

@@ -33,6 +33,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -48,6 +49,21 @@ inline std::ifstream openOrThrow(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw ReadError("wolfpack.io.file", path, "cannot open file");
   return in;
+}
+
+/// Writes a whole file's text to `out` (a file named `name` in messages) and flushes, or throws.
+inline void writeAllOrThrow(std::ostream& out, const std::string& text, const std::string& name) {
+  out << text;
+  out.flush();
+  if (!out) throw WriteError("wolfpack.io.file", name, "write failed");
+}
+
+/// write(out, name) on `path`, created or truncated; io::WriteError when it cannot be created.
+template <class Write>
+void writeFileOrThrow(const std::string& path, Write&& write) {
+  std::ofstream out(path);
+  if (!out) throw WriteError("wolfpack.io.file", path, "cannot create file");
+  write(out, baseName(path));
 }
 
 inline bool isComment(std::string_view line) {
