@@ -22,16 +22,21 @@ if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
 endif()
 
 # The paper's GNSS + IMU application (README's main command): examples/imu_gnss/.
+# Its Estimator is instantiated in one TU, imu_gnss_estimator.cpp, which the program and the tests
+# link: each of them compiles only the declarations of imu_gnss.hpp.
 if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
+  add_library(imu_gnss_estimator STATIC imu_gnss/imu_gnss_estimator.cpp)
+  target_link_libraries(imu_gnss_estimator PUBLIC wolfpack::ceres wolfpack::json wolfpack::plugin_imu wolfpack::plugin_gnss)
+  wolfpack_warnings(imu_gnss_estimator)
   add_executable(imu_gnss imu_gnss/imu_gnss.cpp)
-  target_link_libraries(imu_gnss PRIVATE wolfpack::ceres wolfpack::json wolfpack::plugin_imu wolfpack::plugin_gnss)
+  target_link_libraries(imu_gnss PRIVATE imu_gnss_estimator)
   target_compile_definitions(imu_gnss PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   wolfpack_warnings(imu_gnss)
 endif()
 if(TARGET imu_gnss AND WOLFPACK_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)  # its imported targets are per directory
   wolfpack_add_test(example_imu_gnss_tests SOURCES imu_gnss/imu_gnss_test.cpp imu_gnss/rover_test.cpp
-                    LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_imu wolfpack::plugin_gnss)
+                    LIBS imu_gnss_estimator wolfpack::ceres)
   target_compile_definitions(example_imu_gnss_tests PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_test(NAME "examples: imu_gnss runs its simulated default" COMMAND imu_gnss --quiet)
   set_tests_properties("examples: imu_gnss runs its simulated default" PROPERTIES

@@ -12,6 +12,7 @@
 #include <wolfpack/plugins/range_bearing/range_bearing_processor.hpp>
 #include <wolfpack/problem/problem.hpp>
 #include <wolfpack/problem/problem_json.hpp>
+#include <wolfpack/solver/ceres/backend_params_json.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
 #include <wolfpack/tree/tree_io.hpp>
 

@@ -22,10 +22,6 @@
 #include "imu_gnss.hpp"
 #include "rover.hpp"
 
-#include <wolfpack/problem/problem_json.hpp>
-#include <wolfpack/tree/tree_dot.hpp>
-#include <wolfpack/tree/tree_io.hpp>
-
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -192,14 +188,14 @@ int main(int argc, char** argv) try {
     std::filesystem::create_directories(cli.out);
     opt.at_end = [&](const ig::Estimator& est) {
       std::ofstream tree(cli.out + "/tree.txt");
-      tree::print(tree, est.tree(), {.depth = 4, .states = true, .constrained_by = true});
+      ig::printTree(tree, est);
       std::ofstream dot(cli.out + "/window.dot");
-      tree::writeDot(dot, est.tree());
+      ig::writeDot(dot, est);
     };
   }
   std::printf("imu_gnss: %s; parameters %s; first frame from the %s\n", in.name.c_str(), cli.params.c_str(),
               in.initial ? "data (rover.hpp)" : opt.init_from_truth ? "ground truth" : "parameters");
-  const ig::Report r = ig::run(in, loadProblemParams<ig::Estimator>(cli.params), opt);
+  const ig::Report r = ig::run(in, ig::loadParams(cli.params), opt);
   if (show_progress) std::fprintf(stderr, "\r        \r");
   summary(in, r, cli);
   if (!cli.rover.empty()) {  // canada_planetary_rover: no truth; fix residuals and the reference poses

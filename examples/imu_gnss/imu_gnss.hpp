@@ -19,6 +19,11 @@
 // WARNING: the world frame is the fixes' local frame (ENU, z up, gravity (0, 0, −9.81)). For EuRoC
 // that is the Vicon frame, whose z is up, so the ground truth is directly comparable: no alignment
 // is done, and none is needed — GNSS makes position and heading observable.
+//
+// Compile time: this header only declares. Everything that instantiates the Estimator (run(),
+// loadParams(), the tree printers) is compiled once, in imu_gnss_estimator.cpp (target
+// imu_gnss_estimator), which the program and its tests link: the pattern docs/tree.md describes
+// for a user's own estimator.
 #pragma once
 
 #include <wolfpack/io/euroc.hpp>
@@ -27,7 +32,6 @@
 #include <wolfpack/plugins/gnss/fix_processor.hpp>
 #include <wolfpack/plugins/imu/imu.hpp>
 #include <wolfpack/problem/problem.hpp>
-#include <wolfpack/problem/profiler.hpp>
 #include <wolfpack/problem/tree_manager.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
 
@@ -35,16 +39,12 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <functional>
+#include <iosfwd>
 #include <map>
-#include <numeric>
 #include <optional>
-#include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -78,110 +78,17 @@ struct FixSynthesis {
 };
 
 /// Fixes of an antenna at `s.lever`, at the truth's stamps closest to `s.rate_hz`, with white noise.
-inline std::vector<io::PositionFix> synthesizeFixes(const std::vector<io::EurocState>& truth, const FixSynthesis& s) {
-  std::vector<io::PositionFix> fixes;
-  std::mt19937 rng(s.seed);
-  std::normal_distribution<double> n(0.0, 1.0);
-  // On the grid t0 + k/rate, each at the first truth stamp at or after its grid time (1 ms early is
-  // still on time: truth stamps jitter by microseconds).
-  const Duration period = Duration::fromSeconds(1.0 / s.rate_hz), early = Duration::fromSeconds(1e-3);
-  std::optional<TimeStamp> next;
-  for (const auto& x : truth) {
-    if (next && x.t + early < *next) continue;
-    const Eigen::Vector3d antenna = x.p + x.q * s.lever;
-    fixes.push_back({x.t, antenna + s.sigma * Eigen::Vector3d(n(rng), n(rng), n(rng)), s.sigma});
-    next = next ? *next + period : x.t + period;
-    while (*next <= x.t + early) *next += period;
-  }
-  return fixes;
-}
-
-// --- the simulated flight ------------------------------------------------------------------------
-namespace detail {
-struct Kinematics {
-  Eigen::Vector3d p, v, a;
-  Eigen::Quaterniond q;
-};
-// A 3D figure-of-eight with climbs, yaw sweeps, roll and pitch: every axis of the IMU is excited.
-inline Kinematics flight(double t) {
-  constexpr double kPi = 3.14159265358979323846;
-  const double w = 2 * kPi / 30, wz = 2 * kPi / 20;
-  Kinematics k;
-  k.p = {10 * std::sin(w * t), 6 * std::sin(2 * w * t), 1.5 + std::sin(wz * t)};
-  k.v = {10 * w * std::cos(w * t), 12 * w * std::cos(2 * w * t), wz * std::cos(wz * t)};
-  k.a = {-10 * w * w * std::sin(w * t), -24 * w * w * std::sin(2 * w * t), -wz * wz * std::sin(wz * t)};
-  const double yaw = 0.8 * std::sin(2 * kPi * t / 25) + 0.2 * t, pitch = 0.15 * std::sin(2 * kPi * t / 11),
-               roll = 0.2 * std::sin(2 * kPi * t / 7);
-  k.q = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-        Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
-  return k;
-}
-inline Eigen::Vector3d bodyRate(double t) {  // ω_b = Log(R(t−h)ᵀ R(t+h)) / 2h
-  constexpr double h = 1e-4;
-  const Eigen::AngleAxisd d(flight(t - h).q.conjugate() * flight(t + h).q);
-  return d.angle() * d.axis() / (2 * h);
-}
-}  // namespace detail
+std::vector<io::PositionFix> synthesizeFixes(const std::vector<io::EurocState>& truth, const FixSynthesis& s);
 
 /// `seconds` of flight at 200 Hz: IMU at the densities of `noise` with biases that random-walk at
 /// them, the truth at every sample, and the fixes of `fixes`. Deterministic for a given seed.
-inline Inputs simulatedFlight(double seconds = 60.0, const FixSynthesis& fixes = {}, std::uint32_t seed = 1,
-                              const motion::ImuParams<double>& noise = {}) {
-  constexpr double kRate = 200.0;
-  Inputs in;
-  in.name = "simulated flight";
-  in.lever = fixes.lever;
-  in.imu_noise = noise;
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n(0.0, 1.0);
-  auto white = [&] { return Eigen::Vector3d(n(rng), n(rng), n(rng)); };
-  Eigen::Vector3d b_a(0.05, -0.08, 0.10), b_g(0.003, -0.002, 0.004);
-  const double dt = 1.0 / kRate;
-  const auto count = static_cast<std::int64_t>(seconds * kRate);
-  for (std::int64_t k = 0; k <= count; ++k) {
-    const TimeStamp t = TimeStamp::fromNanoseconds(k * 5'000'000);
-    const detail::Kinematics x = detail::flight(t.seconds());
-    in.truth.push_back({t, x.p, x.q, x.v, b_g, b_a});
-    if (k == 0) continue;
-    // The sample at t stands for (t − dt, t]: the kinematics at the interval's middle.
-    const double tm = t.seconds() - dt / 2;
-    const detail::Kinematics m = detail::flight(tm);
-    ImuSample s{t, {}};
-    s.u.head<3>() = m.q.conjugate() * (m.a - noise.gravity) + b_a + noise.acc_noise / std::sqrt(dt) * white();
-    s.u.tail<3>() = detail::bodyRate(tm) + b_g + noise.gyro_noise / std::sqrt(dt) * white();
-    in.imu.push_back(s);
-    b_a += noise.acc_drift * std::sqrt(dt) * white();
-    b_g += noise.gyro_drift * std::sqrt(dt) * white();
-  }
-  in.fixes = synthesizeFixes(in.truth, fixes);
-  return in;
-}
+Inputs simulatedFlight(double seconds = 60.0, const FixSynthesis& fixes = {}, std::uint32_t seed = 1,
+                       const motion::ImuParams<double>& noise = {});
 
 /// EuRoC (e.g. V1_01_easy): the IMU, its sensor.yaml noise, the 20 Hz full-state ground truth
 /// (`groundtruth_*_fullstate_20hz.csv` in `dir`), fixes synthesized from it. The IMU is trimmed to
 /// the ground truth's span.
-inline Inputs euroc(const std::string& dir, const std::string& truth_file, const FixSynthesis& fixes = {}) {
-  Inputs in;
-  in.name = "EuRoC " + truth_file;
-  in.truth = io::readEurocGroundTruth(dir + "/" + truth_file);
-  const io::EurocImuSensor sensor = io::readEurocImuSensor(dir + "/mav0/imu0/sensor.yaml");
-  motion::ImuParams<double> noise;
-  noise.acc_noise = sensor.acc_noise;
-  noise.gyro_noise = sensor.gyro_noise;
-  noise.acc_drift = sensor.acc_drift;
-  noise.gyro_drift = sensor.gyro_drift;
-  noise.R_b_s = sensor.T_B_S.topLeftCorner<3, 3>();
-  in.imu_noise = noise;
-  for (const auto& s : io::readEurocImu(dir + "/mav0/imu0/data.csv")) {
-    if (s.t < in.truth.front().t || s.t > in.truth.back().t) continue;
-    ImuSample x{s.t, {}};
-    x.u << s.acc, s.gyro;
-    in.imu.push_back(x);
-  }
-  in.lever = fixes.lever;
-  in.fixes = synthesizeFixes(in.truth, fixes);
-  return in;
-}
+Inputs euroc(const std::string& dir, const std::string& truth_file, const FixSynthesis& fixes = {});
 
 // --- robustness ----------------------------------------------------------------------------------
 struct Perturbation {
@@ -194,27 +101,7 @@ struct Perturbation {
 };
 
 /// The fixes with outliers and an outage applied (what a receiver with multipath and a tunnel gives).
-inline void perturb(Inputs& in, const Perturbation& p) {
-  if (in.fixes.empty()) return;
-  const TimeStamp t0 = in.fixes.front().t;
-  if (p.outage_start >= 0) {
-    const TimeStamp a = t0 + Duration::fromSeconds(p.outage_start), b = a + Duration::fromSeconds(p.outage_seconds);
-    std::erase_if(in.fixes, [&](const io::PositionFix& f) { return f.t >= a && f.t < b; });
-  }
-  if (p.outlier_fraction > 0) {
-    std::mt19937 rng(p.seed);
-    std::vector<std::size_t> idx(in.fixes.size());
-    std::iota(idx.begin(), idx.end(), std::size_t{0});
-    std::shuffle(idx.begin() + 1, idx.end(), rng);  // the first fix stays clean: it anchors the start
-    const auto n = static_cast<std::size_t>(std::llround(p.outlier_fraction * static_cast<double>(in.fixes.size())));
-    std::normal_distribution<double> g(0.0, 1.0);
-    for (std::size_t k = 1; k <= n && k < idx.size(); ++k) {
-      const Eigen::Vector3d dir = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
-      in.fixes[idx[k]].p += p.outlier_distance * dir;
-    }
-    in.outliers = n;
-  }
-}
+void perturb(Inputs& in, const Perturbation& p);
 
 // --- the run -------------------------------------------------------------------------------------
 struct ErrorStats {
@@ -288,176 +175,19 @@ struct RunOptions {
   std::function<void(const Estimator&)> at_end;   // the final window, before the estimator goes
 };
 
-namespace detail {
-inline double yawErrorDeg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  const Eigen::Vector3d x = (a * b.conjugate()) * Eigen::Vector3d::UnitX();  // heading of a in b's
-  return std::abs(std::atan2(x.y(), x.x())) * 180.0 / 3.14159265358979323846;
-}
-template <class E>
-KeyframeEstimate readFrame(const E& est, tree::Handle<typename E::FrameT> h) {
-  const auto& f = *est.tree().frame(h);
-  const auto& s = f.blocks.state;
-  return {s.template get<key::P>().coeffs(), s.template get<key::V>().coeffs(),
-          Eigen::Quaterniond(s.template get<key::O>().value().rotation())};
-}
-}  // namespace detail
-
 /// The parameters with the first frame's values from the truth at t (its sigmas are the parameters').
-inline void initializeFromTruth(Estimator::Params& params, const io::EurocState& x) {
-  using Keys = Estimator::Composition::FrameKeys;
-  auto& b = params.first_frame.blocks;
-  b[meta::IndexOf<key::P, Keys>].value = x.p;
-  b[meta::IndexOf<key::V, Keys>].value = x.v;
-  b[meta::IndexOf<key::O, Keys>].value = Eigen::Vector4d(x.q.x(), x.q.y(), x.q.z(), x.q.w());
-}
+void initializeFromTruth(Estimator::Params& params, const io::EurocState& x);
 
-inline Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt = {}) {
-  using Clock = std::chrono::steady_clock;
-  if (in.imu.empty()) throw std::invalid_argument("imu_gnss: no IMU samples");
-  if (opt.init_from_truth && !in.truth.empty()) initializeFromTruth(params, io::interpolate(in.truth, in.imu.front().t));
-  if (in.initial) initializeFromTruth(params, *in.initial);
-  if (in.imu_noise) std::get<0>(params.processors).model = motion::Imu<double>(*in.imu_noise);
-  Estimator est(params);
-  Report r;
-  r.lever_truth = in.lever;
-  r.outliers = in.outliers;
-  const bool have_truth = !in.truth.empty();
-  auto truthAt = [&](TimeStamp t) { return io::interpolate(in.truth, t); };
-  const bool has_outage = !in.fixes.empty() && opt.perturbation.outage_start >= 0;
-  const TimeStamp outage_a = has_outage ? in.fixes.front().t + Duration::fromSeconds(opt.perturbation.outage_start) : TimeStamp{};
-  const TimeStamp outage_b = outage_a + Duration::fromSeconds(has_outage ? opt.perturbation.outage_seconds : 0.0);
-
-  std::vector<double> solve_ms, latency_us;
-  solve_ms.reserve(in.fixes.size() + 1024);
-  latency_us.reserve(in.imu.size());
-  Profiler prof(in.imu.size() + 16);
-  const Profiler::Section sec_imu = prof.add("imu process+state"), sec_fix = prof.add("gnss process"),
-                          sec_solve = prof.add("solve"), sec_read = prof.add("read window");
-  std::size_t made = 0;
-  auto solveIfNewKeyframe = [&] {
-    if (est.keyframesMade() == made) return;
-    made = est.keyframesMade();
-    const auto t0 = Clock::now();
-    const SolveReport s = est.solve();
-    const auto t1 = Clock::now();
-    prof.record(sec_solve, t1 - t0);
-    solve_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-    const ScopedTimer read(prof, sec_read);
-    ++r.solves;
-    if (!s.solved && s.residuals > 0) ++r.failed_solves;  // no residual yet (first keyframe): nothing to solve
-    for (const auto& [ns, h] : est.tree().trajectory()) r.trajectory[ns] = detail::readFrame(est, h);
-    if (have_truth) {
-      const auto& last = *est.tree().frame(est.tree().lastFrame());
-      const io::EurocState x = truthAt(last.t);
-      const KeyframeEstimate e = detail::readFrame(est, est.tree().lastFrame());
-      r.online.add((e.p - x.p).norm());
-      r.online_yaw_deg.add(detail::yawErrorDeg(e.q, x.q));
-    }
-  };
-  auto count = [](std::map<motion::Status, std::size_t>& m, motion::Status s) {
-    if (s != motion::Status::kOk) ++m[s];
-  };
-
-  const Perturbation& bad = opt.perturbation;
-  const Duration nominal = in.imu.size() > 1 ? in.imu[1].t - in.imu[0].t : Duration::fromSeconds(0.005);
-  std::size_t next_fix = 0;
-  const auto wall0 = Clock::now();
-  const std::size_t every_percent = std::max<std::size_t>(1, in.imu.size() / 100);
-  for (std::size_t k = 0; k < in.imu.size(); ++k) {
-    const ImuSample& s = in.imu[k];
-    // Bad data, when asked: a 0.1 s IMU gap every 30 s and one of 1.5 s at 120 s (the samples are
-    // not sent), a NaN and a stale sample every 10 s, a NaN and a repeated fix every 50th fix.
-    if (bad.bad_data && k > 0 && k % 6000 < 20) continue;
-    if (bad.bad_data && k >= 24000 && k < 24300) continue;  // and once 1.5 s: longer than max_gap
-    if (k > 0 && (s.t - in.imu[k - 1].t).ns() * 2 > nominal.ns() * 3) ++r.imu_gaps;
-    if (bad.bad_data && (k % 6000 == 20 || k == 24300)) ++r.imu_gaps;
-    const auto t0 = Clock::now();
-    count(r.refused.imu, est.process<"imu">(s.t, s.u));
-    motion::NavState<double> x;
-    static_cast<void>(est.state(s.t, x));
-    const auto t1 = Clock::now();
-    prof.record(sec_imu, t1 - t0);
-    latency_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-    ++r.imu_samples;
-    if (bad.bad_data && k % 2000 == 1000) {
-      Vector6d nan_u = s.u;
-      nan_u[2] = std::nan("");
-      count(r.refused.imu, est.process<"imu">(s.t + Duration::fromNanoseconds(1), nan_u));
-      count(r.refused.imu, est.process<"imu">(in.imu[k - 1].t, in.imu[k - 1].u));
-    }
-    solveIfNewKeyframe();
-    for (; next_fix < in.fixes.size() && in.fixes[next_fix].t <= s.t; ++next_fix) {
-      const io::PositionFix& f = in.fixes[next_fix];
-      if (f.t < in.imu.front().t) continue;
-      const GnssFix fix{f.p, Eigen::Matrix3d::Identity() * (f.sigma * f.sigma)};
-      {
-        const ScopedTimer timer(prof, sec_fix);
-        count(r.refused.gnss, est.process<"gnss">(f.t, fix));
-      }
-      ++r.fixes;
-      if (bad.bad_data && next_fix % 50 == 25) {
-        count(r.refused.gnss, est.process<"gnss">(f.t, fix));  // repeated
-        GnssFix nan_fix = fix;
-        nan_fix.p.x() = std::nan("");
-        count(r.refused.gnss, est.process<"gnss">(f.t + Duration::fromSeconds(0.01), nan_fix));
-      }
-      solveIfNewKeyframe();
-    }
-    if (opt.progress && k % every_percent == 0) opt.progress(static_cast<double>(k) / static_cast<double>(in.imu.size()));
-  }
-  r.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
-  r.data_seconds = (in.imu.back().t - in.imu.front().t).seconds();
-  r.keyframes = est.keyframesMade();
-  r.fixes_late = est.processor<1>().stats().late;
-  r.imu_restarts = est.processor<0>().stats().restarts;
-  r.solve_ms = quantiles(solve_ms);
-  r.imu_latency_us = quantiles(latency_us);
-  std::ostringstream table;
-  prof.print(table);
-  r.profile = table.str();
-
-  // Errors of each keyframe as it left the window (the ones still in it: as they are now).
-  if (have_truth) {
-    for (const auto& [ns, e] : r.trajectory) {
-      const TimeStamp t = TimeStamp::fromNanoseconds(ns);
-      const io::EurocState x = truthAt(t);
-      const double err = (e.p - x.p).norm();
-      r.at_exit.add(err);
-      r.at_exit_yaw_deg.add(detail::yawErrorDeg(e.q, x.q));
-      if (has_outage && t >= outage_a && t < outage_b) r.outage.add(err);
-      if (has_outage && t >= outage_b && t < outage_b + Duration::fromSeconds(20)) r.after_outage.add(err);
-    }
-  }
-  // Calibration: the newest keyframe's bias, the sensor's lever arm.
-  const auto last = est.tree().lastFrame();
-  est.tree().captures<0>().forEach([&](auto, const auto& c) {
-    if (c.frame == last && c.blocks.template active<key::ImuBias>()) r.bias = c.blocks.state.template get<key::ImuBias>().coeffs();
-  });
-  if (have_truth) {
-    const io::EurocState x = truthAt(est.tree().frame(last)->t);
-    r.bias_truth = (Vector6d() << x.b_a, x.b_g).finished();
-  }
-  const Eigen::Vector3d lever = est.tree().sensor<1>().blocks.state.get<key::ExtrinsicP>().coeffs();
-  r.lever = lever;
-  // The final window's fix residuals, in metres.
-  for (const auto& [ns, h] : est.tree().trajectory()) {
-    const KeyframeEstimate e = detail::readFrame(est, h);
-    for (const auto& f : in.fixes)
-      if (f.t.ns() == ns) r.fix_residuals_m.push_back((f.p - (e.p + e.q * lever)).norm());
-  }
-  if (opt.at_end) opt.at_end(est);
-  return r;
-}
+/// Every sample through the estimator in time order, one solve per new keyframe (see the top).
+Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt = {});
 
 /// The trajectory of a report in TUM format (keyframes as they left the window).
-inline std::vector<io::TumPose> tumOf(const Report& r) {
-  std::vector<io::TumPose> poses;
-  for (const auto& [ns, e] : r.trajectory) {
-    Eigen::Matrix<double, 7, 1> c;
-    c << e.p, e.q.x(), e.q.y(), e.q.z(), e.q.w();
-    poses.push_back({TimeStamp::fromNanoseconds(ns), lie::SE3d(c)});
-  }
-  return poses;
-}
+std::vector<io::TumPose> tumOf(const Report& r);
+
+/// The parameters from a JSON file (problem_json.hpp: errors name the JSON path).
+Estimator::Params loadParams(const std::string& path);
+/// The estimator's tree as tree_io.hpp prints it (depth 4, states, constrained-by), and as DOT.
+void printTree(std::ostream& os, const Estimator& est);
+void writeDot(std::ostream& os, const Estimator& est);
 
 }  // namespace wolfpack::examples::imu_gnss

@@ -5,7 +5,6 @@
 #include "imu_gnss.hpp"
 #include "support/data.hpp"
 
-#include <wolfpack/problem/problem_json.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -16,7 +15,7 @@ using namespace wolfpack;
 namespace ig = wolfpack::examples::imu_gnss;
 
 namespace {
-ig::Estimator::Params defaults() { return loadProblemParams<ig::Estimator>(WOLFPACK_EXAMPLES_DIR "/imu_gnss/imu_gnss.json"); }
+ig::Estimator::Params defaults() { return ig::loadParams(WOLFPACK_EXAMPLES_DIR "/imu_gnss/imu_gnss.json"); }
 
 ig::Inputs eurocV101() {
   const std::string dir = test::dataPath("euroc_v1_01_easy");

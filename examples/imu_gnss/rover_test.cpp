@@ -6,7 +6,6 @@
 #include "rover.hpp"
 #include "support/data.hpp"
 
-#include <wolfpack/problem/problem_json.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -72,7 +71,7 @@ TEST_CASE("imu_gnss rover: inputs, axes and the first frame from the data", "[ex
 
 TEST_CASE("imu_gnss rover: the whole run stays on the fixes and near the reference", "[example][imu_gnss][rover]") {
   const ig::Inputs in = ig::planetaryRover(roverDir());
-  const ig::Report r = ig::run(in, loadProblemParams<ig::Estimator>(WOLFPACK_EXAMPLES_DIR "/imu_gnss/imu_gnss_rover.json"));
+  const ig::Report r = ig::run(in, ig::loadParams(WOLFPACK_EXAMPLES_DIR "/imu_gnss/imu_gnss_rover.json"));
   const ig::RoverFigures f = ig::roverFigures(in, r, ig::roverReference(roverDir()));
   INFO("fix median " << f.fix_median << " rms " << f.fix_rms_enu.transpose() << " ref median " << f.ref_median << " max "
                      << f.ref_max << " heading |.| median " << f.ref_yaw_abs_median_deg);
