@@ -3,6 +3,7 @@
 #include "problem/hello_world.hpp"
 
 #include <wolfpack/problem/problem_json.hpp>
+#include <wolfpack/solver/ceres/backend_params_json.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -139,7 +140,7 @@ TEST_CASE("problem json: the hello world file equals the hand-filled parameters,
   CHECK(p.backend.num_threads == h.backend.num_threads);
   CHECK(p.backend.threaded == h.backend.threaded);
   CHECK(p.backend.check_gradients == h.backend.check_gradients);
-  CHECK(p.backend.trust_region == "dogleg");  // not hello's defaults: these two are read, not kept
+  CHECK(p.backend.trust_region == ceres_backend::TrustRegion::kDogleg);  // not hello's defaults: these two are read, not kept
   CHECK(p.backend.initial_trust_region_radius == 1e8);
   CHECK(p.map.empty());
   CHECK(p.prune_empty_parents == h.prune_empty_parents);
@@ -187,7 +188,7 @@ TEST_CASE("problem json: values other than the defaults reach every struct") {
   CHECK(std::get<1>(p.processors).loss.kind == tree::Loss::Kind::kSoftLOne);
   CHECK(std::get<2>(p.processors).vote.enabled);
   CHECK(std::get<2>(p.processors).vote.max_time_span == 2.0);
-  CHECK(p.backend.linear_solver == "dense_qr");
+  CHECK(p.backend.linear_solver == ceres_backend::LinearSolver::kDenseQr);
   CHECK(p.backend.threaded);
   CHECK(p.prune_empty_parents);
 }
@@ -286,6 +287,25 @@ TEST_CASE("problem json: misspelled keys and bad values name their path") {
   doc["solver"]["linear_solver"] = "cgnr";
   CHECK(helloError(doc) == "[wolfpack.param.range] /solver/linear_solver: must be one of \"sparse_normal_cholesky\", "
                            "\"dense_qr\", \"dense_normal_cholesky\", \"dense_schur\", \"sparse_schur\", got \"cgnr\"");
+  doc = helloDoc();
+  doc["solver"]["trust_region"] = "dog_leg";
+  CHECK(helloError(doc) ==
+        "[wolfpack.param.range] /solver/trust_region: must be one of \"levenberg_marquardt\", \"dogleg\", got \"dog_leg\"");
+}
+
+TEST_CASE("problem json: every solver enumerator has one name, read back as itself") {
+  for (const auto& [name, value] : ceres_backend::kLinearSolverNames) {
+    CHECK(ceres_backend::nameOf(value) == name);
+    nlohmann::json doc = helloDoc();
+    doc["solver"]["linear_solver"] = std::string(name);
+    CHECK(readHello(doc).backend.linear_solver == value);
+  }
+  for (const auto& [name, value] : ceres_backend::kTrustRegionNames) {
+    CHECK(ceres_backend::nameOf(value) == name);
+    nlohmann::json doc = helloDoc();
+    doc["solver"]["trust_region"] = std::string(name);
+    CHECK(readHello(doc).backend.trust_region == value);
+  }
 }
 
 TEST_CASE("problem json: the initial map is checked by landmark type and key") {

@@ -43,11 +43,7 @@
 //     LandmarkTracker    {"time_tolerance", "min_tracked", "max_time_span", "loss": <loss>}
 //   <manager> SlidingWindow  {"window", "oldest": "fix" | "prior", "prior_sigma", "remove_orphan_landmarks"}
 //             DualRateWindow the same and {"recent", "rate"}
-//   <backend> CeresBackend   {"max_iterations", "function_tolerance", "gradient_tolerance",
-//                             "parameter_tolerance", "max_solver_time", "linear_solver", "num_threads",
-//                             "threaded", "check_gradients", "trust_region", "initial_trust_region_radius"};
-//                             linear_solver one of "sparse_normal_cholesky",
-//                             "dense_qr", "dense_normal_cholesky", "dense_schur", "sparse_schur"
+//   <backend> CeresBackend   its own reader, solver/ceres/backend_params_json.hpp (keys listed there)
 // The rules (units, ranges) are those written next to each field in its struct; docs/json.md has a
 // whole file.
 //
@@ -70,8 +66,8 @@
 //  * The processor readers match the *shape* of the core templates' Params (MotionProcessor,
 //    AbsoluteProcessor, LandmarkTracker): a plugin processor with Params of its own writes its
 //    `readParams` in its own `*_json.hpp` (a non-template overload wins over these templates).
-//  * CeresBackend's BackendParams is read here through a forward declaration, so that this
-//    header includes no Ceres; include solver/ceres/backend.hpp (as a Ceres Problem does anyway).
+//  * The back-end's parameters are read by the back-end's own reader, which the TU includes: for
+//    CeresBackend <wolfpack/solver/ceres/backend_params_json.hpp> (a compile error says so).
 #pragma once
 
 #include <wolfpack/meta/type_list.hpp>
@@ -392,31 +388,6 @@ void readParams(params::Reader& r, PreintegratorParams<Model>& p) {
 
 }  // namespace wolfpack::motion
 
-namespace wolfpack::ceres_backend {
-
-struct BackendParams;  // solver/ceres/backend.hpp (see WARNING)
-
-template <class P>
-  requires std::same_as<P, BackendParams>
-void readParams(params::Reader& r, P& p) {
-  p.max_iterations = r.optional("max_iterations", p.max_iterations, params::positive());
-  p.function_tolerance = r.optional("function_tolerance", p.function_tolerance, params::nonNegative());
-  p.gradient_tolerance = r.optional("gradient_tolerance", p.gradient_tolerance, params::nonNegative());
-  p.parameter_tolerance = r.optional("parameter_tolerance", p.parameter_tolerance, params::nonNegative());
-  p.max_solver_time = r.optional("max_solver_time", p.max_solver_time, params::positive());
-  p.linear_solver = r.optional("linear_solver", p.linear_solver,
-                               params::oneOf({"sparse_normal_cholesky", "dense_qr", "dense_normal_cholesky",
-                                              "dense_schur", "sparse_schur"}));
-  p.trust_region = r.optional("trust_region", p.trust_region, params::oneOf({"levenberg_marquardt", "dogleg"}));
-  p.initial_trust_region_radius =
-      r.optional("initial_trust_region_radius", p.initial_trust_region_radius, params::positive());
-  p.num_threads = r.optional("num_threads", p.num_threads, params::positive());
-  p.threaded = r.optional("threaded", p.threaded);
-  p.check_gradients = r.optional("check_gradients", p.check_gradients);
-}
-
-}  // namespace wolfpack::ceres_backend
-
 namespace wolfpack {
 
 inline void readParams(params::Reader& r, BlockInit& b) {
@@ -479,7 +450,12 @@ typename ProblemT::Params readProblemParams(params::Reader& root) {
   }(std::make_index_sequence<ProblemT::kNumSensors>{});
   if constexpr (!std::is_empty_v<typename ProblemT::Manager::Params>)
     p.manager = root.optional("tree_manager", p.manager);
-  if constexpr (!std::is_empty_v<typename ProblemT::BackendSlot::Params>) p.backend = root.optional("solver", p.backend);
+  if constexpr (!std::is_empty_v<typename ProblemT::BackendSlot::Params>) {
+    static_assert(params::detail::HasReadParams<typename ProblemT::BackendSlot::Params>,
+                  "wolfpack::readProblemParams: the back-end's parameters have no JSON reader in this TU; for "
+                  "CeresBackend include <wolfpack/solver/ceres/backend_params_json.hpp>");
+    p.backend = root.optional("solver", p.backend);
+  }
   if (detail::json::present(root, "map"))
     for (const params::Reader& entry : root.children("map")) p.map.push_back(detail::json::readLandmark<C>(entry));
   p.prune_empty_parents = root.optional("prune_empty_parents", p.prune_empty_parents);

@@ -28,6 +28,7 @@
 //  * covariance() waits for a running or requested solve (it reads the solver's own problem).
 #pragma once
 
+#include <wolfpack/solver/ceres/backend_params.hpp>
 #include <wolfpack/solver/ceres/cost_function.hpp>
 #include <wolfpack/solver/ceres/manifold.hpp>
 #include <wolfpack/tree/tree.hpp>
@@ -98,24 +99,6 @@ inline ::ceres::LossFunction* makeLoss(const tree::Loss& l) {
   }
   return nullptr;
 }
-
-struct BackendParams {
-  int max_iterations = 20;
-  double function_tolerance = 1e-8;
-  double gradient_tolerance = 1e-10;
-  double parameter_tolerance = 1e-8;
-  double max_solver_time = 1e6;  // [s]
-  std::string linear_solver = "sparse_normal_cholesky";  // or dense_qr, dense_schur, sparse_schur, dense_normal_cholesky
-  std::string trust_region = "levenberg_marquardt";      // or dogleg
-  // Ceres' default. A warm-started incremental solve wants it large (1e8 and up): the damping is
-  // diag(JᵀJ)/radius, and a stiff prior or bias random walk makes that diagonal huge along
-  // directions the data constrain weakly, so a small radius crawls along them (measured:
-  // imu_gnss, docs/solver.md).
-  double initial_trust_region_radius = 1e4;
-  int num_threads = 1;
-  bool threaded = false;  // solve on the back-end's own thread (startSolve/poll)
-  bool check_gradients = false;  // Ceres compares every Jacobian with finite differences (slow; debugging)
-};
 
 template <class TreeT>
 class Engine {
@@ -354,7 +337,8 @@ class Engine {
       o.max_solver_time_in_seconds = params_.max_solver_time;
       o.num_threads = params_.num_threads;
       o.linear_solver_type = linearSolver(params_.linear_solver);
-      o.trust_region_strategy_type = params_.trust_region == "dogleg" ? ::ceres::DOGLEG : ::ceres::LEVENBERG_MARQUARDT;
+      o.trust_region_strategy_type =
+          params_.trust_region == TrustRegion::kDogleg ? ::ceres::DOGLEG : ::ceres::LEVENBERG_MARQUARDT;
       o.initial_trust_region_radius = params_.initial_trust_region_radius;
       o.max_trust_region_radius = std::max(o.max_trust_region_radius, o.initial_trust_region_radius);
       o.sparse_linear_algebra_library_type = ::ceres::SUITE_SPARSE;
@@ -376,12 +360,15 @@ class Engine {
     return r;
   }
 
-  static ::ceres::LinearSolverType linearSolver(const std::string& name) {
-    if (name == "dense_qr") return ::ceres::DENSE_QR;
-    if (name == "dense_normal_cholesky") return ::ceres::DENSE_NORMAL_CHOLESKY;
-    if (name == "dense_schur") return ::ceres::DENSE_SCHUR;
-    if (name == "sparse_schur") return ::ceres::SPARSE_SCHUR;
-    return ::ceres::SPARSE_NORMAL_CHOLESKY;
+  static ::ceres::LinearSolverType linearSolver(LinearSolver s) {
+    switch (s) {
+      case LinearSolver::kSparseNormalCholesky: return ::ceres::SPARSE_NORMAL_CHOLESKY;
+      case LinearSolver::kDenseQr: return ::ceres::DENSE_QR;
+      case LinearSolver::kDenseNormalCholesky: return ::ceres::DENSE_NORMAL_CHOLESKY;
+      case LinearSolver::kDenseSchur: return ::ceres::DENSE_SCHUR;
+      case LinearSolver::kSparseSchur: return ::ceres::SPARSE_SCHUR;
+    }
+    return ::ceres::SPARSE_NORMAL_CHOLESKY;  // not reached: the switch names every enumerator (-Wswitch)
   }
 
   void apply(Op& op) {
