@@ -21,6 +21,14 @@ if(NOT WOLFPACK_SANITIZE MATCHES "^(|address|undefined|address,undefined|undefin
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# compile_commands.json: for clangd, and for benchmarks/compile_time (the compile-time benchmark).
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# WOLFPACK_TU_TIMES=<file>: every compile of this build appends "<CPU s> <peak MB> <object>" to it
+# (cmake/tu_time.sh, needs /usr/bin/time); .ci/run prints the slowest translation units from it.
+set(WOLFPACK_TU_TIMES "" CACHE FILEPATH "Log the CPU time and peak memory of every compile to this file")
+if(WOLFPACK_TU_TIMES)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_CURRENT_SOURCE_DIR}/cmake/tu_time.sh ${WOLFPACK_TU_TIMES})
+endif()
 
 # --- wolfpack::wolfpack: meta, lie, state, motion (Eigen only; embedded-safe) ---
 add_library(wolfpack INTERFACE)
@@ -57,6 +65,14 @@ endif()
 if(TARGET wolfpack_ceres)
   list(APPEND _wolfpack_targets wolfpack_ceres)
 endif()
+# The plugins (wolfpack::plugin_<name>, plugins/CMakeLists.txt) are exported with the core: an
+# example's CMake works unchanged in a project that finds the installed package.
+add_subdirectory(plugins)
+get_property(_plugins GLOBAL PROPERTY WOLFPACK_PLUGINS)
+foreach(_plugin IN LISTS _plugins)
+  list(APPEND _wolfpack_targets wolfpack_plugin_${_plugin})
+endforeach()
+set(WOLFPACK_PLUGIN_NAMES "${_plugins}")  # wolfpackConfig.cmake's wolfpack_PLUGINS
 install(TARGETS ${_wolfpack_targets} EXPORT wolfpackTargets)
 install(DIRECTORY include/wolfpack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set(WOLFPACK_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/wolfpack)
@@ -78,8 +94,6 @@ include(cmake/WolfpackWarnings.cmake)
 
 # Cross-builds for the Cortex-M4F (wolfpack_add_firmware_test, usable from tests/ too).
 include(cmake/WolfpackFirmware.cmake)
-
-add_subdirectory(plugins)
 
 if(WOLFPACK_BUILD_TESTS)
   enable_testing()

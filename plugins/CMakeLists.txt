@@ -6,7 +6,8 @@
 #                                                         line (e.g. `odometry`): tests/CMakeLists.txt links
 #                                                         wolfpack::plugin_<each> into plugin_<name>_tests
 # A new modality is a new folder: nothing in the core (include/wolfpack/) or in this file changes.
-# Target: wolfpack::plugin_<name> (INTERFACE: its include folder + wolfpack::wolfpack).
+# Target: wolfpack::plugin_<name> (INTERFACE: its include folder + wolfpack::wolfpack), installed and
+# exported with the core (top-level CMakeLists.txt).
 file(GLOB _plugin_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT _plugin_dirs)
 foreach(_dir IN LISTS _plugin_dirs)
@@ -16,6 +17,7 @@ foreach(_dir IN LISTS _plugin_dirs)
   get_filename_component(_name ${_dir} NAME)
   add_library(wolfpack_plugin_${_name} INTERFACE)
   add_library(wolfpack::plugin_${_name} ALIAS wolfpack_plugin_${_name})
+  set_target_properties(wolfpack_plugin_${_name} PROPERTIES EXPORT_NAME plugin_${_name})
   target_include_directories(wolfpack_plugin_${_name} INTERFACE
     $<BUILD_INTERFACE:${_dir}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(wolfpack_plugin_${_name} INTERFACE wolfpack::wolfpack)

@@ -39,3 +39,18 @@ if(TARGET wolfpack::json AND _json)
   target_sources(consumer PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/all_json_headers.cpp")
   target_link_libraries(consumer PRIVATE wolfpack::json)
 endif()
+
+# The plugins the examples link are imported targets too: a project that copies an example's CMake
+# (wolfpack::plugin_odometry, …) must find them. Each one is linked, and plugins.cpp composes a
+# Problem from two of them.
+if(NOT wolfpack_PLUGINS)
+  message(FATAL_ERROR "the installed wolfpack lists no plugins (wolfpack_PLUGINS)")
+endif()
+foreach(_plugin IN LISTS wolfpack_PLUGINS)
+  if(NOT TARGET wolfpack::plugin_${_plugin})
+    message(FATAL_ERROR "wolfpack::plugin_${_plugin} is listed in wolfpack_PLUGINS but not exported")
+  endif()
+  target_link_libraries(consumer PRIVATE wolfpack::plugin_${_plugin})
+endforeach()
+target_sources(consumer PRIVATE plugins.cpp)
+message(STATUS "plugins: ${wolfpack_PLUGINS}")

@@ -1,4 +1,5 @@
 // The consumer's program: uses the installed headers for real where they exist, and fails loudly.
+#include <cstddef>
 #include <cstdio>
 
 #if __has_include(<wolfpack/lie/so3.hpp>)
@@ -6,8 +7,13 @@
 #define WOLFPACK_CONSUMER_HAS_SO3 1
 #endif
 
+std::size_t driveWithPlugins();  // plugins.cpp
+
 int main() {
   std::printf("consumer built against the installed wolfpack %s\n", WOLFPACK_CONSUMER_VERSION);
+  const std::size_t keyframes = driveWithPlugins();
+  std::printf("a Problem from the installed odometry and absolute plugins made %zu keyframes\n", keyframes);
+  if (keyframes < 2) return 1;
 #ifdef WOLFPACK_CONSUMER_HAS_SO3
   using wolfpack::lie::SO3d;
   const SO3d::Tangent tau(0.1, -0.2, 0.3);
