@@ -5,19 +5,21 @@
 #   bash .ci/setup.sh test      # (b) the same set-up, then build and run the whole test suite
 #
 # Package installation is the README's
-#   apt-get update && apt-get install -y cmake g++ libeigen3-dev libceres-dev libsuitesparse-dev catch2 \
+#   apt-get update && apt-get install -y cmake g++ time libeigen3-dev libceres-dev libsuitesparse-dev catch2 \
 #     nlohmann-json3-dev libbenchmark-dev gcc-arm-none-eabi libnewlib-arm-none-eabi \
 #     libstdc++-arm-none-eabi-newlib qemu-system-arm
 # and is skipped when every package is already installed (so the command also works offline then).
 #
 # Environment (all optional): WOLFPACK_BUILD_DIR (default: build), WOLFPACK_JOBS (default: nproc),
-# WOLFPACK_TIMINGS (a file that gets one "<step> <seconds>" line per step; .ci/run reads it).
+# WOLFPACK_TIMINGS (a file that gets one "<step> <seconds>" line per step; .ci/run reads it),
+# WOLFPACK_TU_TIMES (a file that gets one "<CPU s> <peak MB> <object>" line per compile: CMake's
+# WOLFPACK_TU_TIMES; .ci/run prints the slowest).
 # .ci/run runs command (b) exactly as the README writes it.
 set -euo pipefail
 
 MAIN_EXAMPLE=imu_gnss  # the README's main example (examples/<name>.cpp or examples/<name>/<name>.cpp): change it here, nowhere else
 
-PACKAGES=(cmake g++ libeigen3-dev libceres-dev libsuitesparse-dev catch2 nlohmann-json3-dev libbenchmark-dev
+PACKAGES=(cmake g++ time libeigen3-dev libceres-dev libsuitesparse-dev catch2 nlohmann-json3-dev libbenchmark-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 
 usage() { echo "usage: bash .ci/setup.sh example|test" >&2; exit 2; }
@@ -69,7 +71,8 @@ if [ "$mode" = example ]; then
   timed example.run "$build/examples/$MAIN_EXAMPLE"
 else
   timed test.configure cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DWOLFPACK_BUILD_TESTS=ON \
-    -DWOLFPACK_BUILD_EXAMPLES=ON -DWOLFPACK_BUILD_BENCHMARKS=ON -DWOLFPACK_FIRMWARE_CHECKS=ON
+    -DWOLFPACK_BUILD_EXAMPLES=ON -DWOLFPACK_BUILD_BENCHMARKS=ON -DWOLFPACK_FIRMWARE_CHECKS=ON \
+    "-DWOLFPACK_TU_TIMES=${WOLFPACK_TU_TIMES:-}"
   timed test.build cmake --build "$build" -j "$jobs"
   timed test.ctest ctest --test-dir "$build" --output-on-failure -j "$jobs"
 fi

@@ -18,3 +18,32 @@ if(TARGET wolfpack::ceres AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/problem_bench.c
   target_link_libraries(problem_bench PRIVATE wolfpack::ceres wolfpack::plugin_imu wolfpack::plugin_absolute)
   target_include_directories(problem_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()
+
+# compile_time_bench (not part of `all`: `cmake --build build --target compile_time_bench`): the cost
+# of compiling representative user TUs, measured one at a time with Ceres' hello world as yardstick.
+set(_ct ${CMAKE_CURRENT_SOURCE_DIR}/compile_time)
+add_library(compile_time_motion OBJECT EXCLUDE_FROM_ALL ${_ct}/motion_core.cpp)
+target_link_libraries(compile_time_motion PRIVATE wolfpack::wolfpack)
+add_library(compile_time_tree OBJECT EXCLUDE_FROM_ALL ${_ct}/tree_only.cpp)
+target_link_libraries(compile_time_tree PRIVATE wolfpack::plugin_odometry wolfpack::plugin_absolute)
+set(_ct_sources ${_ct}/motion_core.cpp ${_ct}/tree_only.cpp)
+if(TARGET wolfpack::ceres)
+  add_library(compile_time_ceres_hello OBJECT EXCLUDE_FROM_ALL ${_ct}/ceres_hello.cpp)
+  target_link_libraries(compile_time_ceres_hello PRIVATE Ceres::ceres)
+  list(PREPEND _ct_sources ${_ct}/ceres_hello.cpp)
+endif()
+if(TARGET hello_wolfpack)
+  list(APPEND _ct_sources ${PROJECT_SOURCE_DIR}/examples/hello_wolfpack.cpp)
+endif()
+if(TARGET imu_gnss_estimator)
+  list(APPEND _ct_sources ${PROJECT_SOURCE_DIR}/examples/imu_gnss/imu_gnss_estimator.cpp)
+endif()
+foreach(_t compile_time_motion compile_time_tree compile_time_ceres_hello)
+  if(TARGET ${_t})
+    wolfpack_warnings(${_t})
+  endif()
+endforeach()
+add_custom_target(compile_time_bench
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} "-DSOURCES=${_ct_sources}"
+          -DOUT=${CMAKE_BINARY_DIR}/compile_time_bench.md -P ${_ct}/compile_time.cmake
+  USES_TERMINAL VERBATIM)
