@@ -18,12 +18,13 @@
 //     each landmark of the kind its name gives, with its id, its blocks set by their BlockInit.
 //
 // Minimal use:
-//   using Estimator = Problem<Space2d, Sensor<"odom", OdomSensor, Odom2dProcessor>,
-//                             Sensor<"fix", FixSensor, AbsolutePoseProcessor2d>, SlidingWindow, CeresBackend>;
-//   Estimator est(params);                                 // ProblemParams<Estimator> (from JSON: problem_json.hpp)
+//   using Estimator = Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dProcessor>,
+//                             Sensor<"fix", AbsoluteSensor, AbsolutePoseProcessor<Space2d>>, SlidingWindow,
+//                             CeresBackend>;
+//   Estimator est(params);                                 // Estimator::Params (from JSON: problem_json.hpp)
 //   est.process<"odom">(t, Eigen::Vector3d(dx, dy, dθ));   // compile-time dispatch by name
 //   est.solve();
-//   est.print(std::cout, {.depth = 4});                    // tree_io.hpp
+//   tree::print(std::cout, est.tree(), {.depth = 4});      // tree_io.hpp
 //
 // Invariants: per-sample processing allocates nothing unless a keyframe is made; every tree change
 // goes through Tree, so the back-end mirror stays exact; processors of a sensor run in their order.
