@@ -6,7 +6,8 @@
 # solver/ceres/, no <iostream> in the embedded-safe layers (wolfpack_embedded_headers).
 # The dependency target is picked by path: params/ and *_json.hpp -> wolfpack::json, solver/ceres/ ->
 # wolfpack::ceres, the rest -> wolfpack::wolfpack. One object library per target; no precompiled header, on purpose.
-# A failure is a build error naming the header's generated .cpp.
+# A failure is a build error naming the header's generated .cpp. The layer order itself (a header
+# includes only its own layer and the ones before it) is check_layers.cmake, run as a build step.
 
 set(_root "${PROJECT_SOURCE_DIR}/include")
 file(GLOB_RECURSE _headers CONFIGURE_DEPENDS "${_root}/wolfpack/*.hpp")
@@ -63,3 +64,13 @@ foreach(_kind_target IN ITEMS "core;wolfpack::wolfpack" "json;wolfpack::json" "c
 endforeach()
 list(LENGTH _headers _n)
 message(STATUS "header check: ${_n} public headers, each compiled alone")
+
+# wolfpack's own layer order (README.md "Layers"), a build step: no include goes up a layer.
+set(WOLFPACK_LAYERS meta lie state motion factor tree problem params io solver)
+set(_stamp "${CMAKE_CURRENT_BINARY_DIR}/layers.stamp")
+add_custom_command(OUTPUT "${_stamp}"
+  COMMAND ${CMAKE_COMMAND} "-DROOT=${_root}" "-DLAYERS=${WOLFPACK_LAYERS}" "-DSTAMP=${_stamp}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake"
+  DEPENDS ${_headers} "${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake"
+  COMMENT "Checking the include layer order of ${_n} public headers" VERBATIM)
+add_custom_target(wolfpack_layer_check ALL DEPENDS "${_stamp}")

@@ -2,8 +2,8 @@
 // (frame, capture, sensor and landmark blocks) without any solver: the tree tests' world.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/problem/composition.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/state/space.hpp>
 #include <wolfpack/tree/tree.hpp>
 

@@ -8,7 +8,7 @@
 // in pools (stable addresses, stable handles). Every link is kept both ways: frame ↔ captures,
 // capture ↔ features, feature ↔ factors, and factor → the node of each of its places with that
 // node's "constrained by" back-link. addFactor<S>() resolves each place of F (FrameBlock,
-// CaptureBlock, SensorBlock, LandmarkBlock; problem/factor.hpp) to its block once, activating it.
+// CaptureBlock, SensorBlock, LandmarkBlock; factor/factor.hpp) to its block once, activating it.
 // A block is active while some factor uses it; only active blocks appear in the change log
 // (`events()`), which a back-end drains to mirror the tree incrementally.
 //
@@ -31,8 +31,8 @@
 //    remove parents left empty; removing a node downward never prunes.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/meta/type_list.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
 #include <wolfpack/tree/pool.hpp>

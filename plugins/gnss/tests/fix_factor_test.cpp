@@ -79,24 +79,24 @@ TEST_CASE("gnss: FixFactor is a factor on P, O of one frame and the sensor's Ext
   STATIC_REQUIRE(TangentFactor<FixFactor, lie::R3d, lie::SO3d, lie::R3d>);
 }
 
-TEST_CASE("gnss: sqrtInfoFromCovariance gives a lower-triangular W with WᵀW = Σ⁻¹, or refuses", "[gnss][factor]") {
+TEST_CASE("gnss: sqrtInformation (the core's, factor/factor.hpp) gives a lower-triangular W with WᵀW = Σ⁻¹, or refuses", "[gnss][factor]") {
   const Eigen::Matrix3d cov = fixCovariance();
-  const auto W = gnss::sqrtInfoFromCovariance(cov);
+  const auto W = wolfpack::sqrtInformation(cov);
   REQUIRE(W);
   CHECK(W->isLowerTriangular(0.0));
   CHECK((W->transpose() * *W * cov - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-12);
   const Eigen::Matrix3d iso = Eigen::Matrix3d::Identity() * 0.04;  // 20 cm
-  CHECK((*gnss::sqrtInfoFromCovariance(iso) - Eigen::Matrix3d::Identity() * 5.0).cwiseAbs().maxCoeff() < 1e-14);
+  CHECK((*wolfpack::sqrtInformation(iso) - Eigen::Matrix3d::Identity() * 5.0).cwiseAbs().maxCoeff() < 1e-14);
   Eigen::Matrix3d indefinite = cov;
   indefinite(2, 2) = -1e-4;
-  CHECK_FALSE(gnss::sqrtInfoFromCovariance(indefinite));
-  CHECK_FALSE(gnss::sqrtInfoFromCovariance(Eigen::Matrix3d::Zero()));
+  CHECK_FALSE(wolfpack::sqrtInformation(indefinite));
+  CHECK_FALSE(wolfpack::sqrtInformation(Eigen::Matrix3d(Eigen::Matrix3d::Zero())));
   Eigen::Matrix3d asymmetric = cov;
   asymmetric(0, 1) += 1e-5;
-  CHECK_FALSE(gnss::sqrtInfoFromCovariance(asymmetric));
+  CHECK_FALSE(wolfpack::sqrtInformation(asymmetric));
   Eigen::Matrix3d nan = cov;
   nan(1, 1) = std::nan("");
-  CHECK_FALSE(gnss::sqrtInfoFromCovariance(nan));
+  CHECK_FALSE(wolfpack::sqrtInformation(nan));
   CHECK_FALSE(FixFactor::fromCovariance(Eigen::Vector3d::Zero(), indefinite));
 }
 

@@ -43,7 +43,7 @@ ceres::Solver::Options denseOptions() {
 }
 
 Eigen::Matrix2d sqrtInfo() {
-  const auto W = wolfpack::range_bearing::sqrtInformation(Eigen::Matrix2d(Eigen::Vector2d(0.01, 1e-4).asDiagonal()));
+  const auto W = wolfpack::sqrtInformation(Eigen::Matrix2d(Eigen::Vector2d(0.01, 1e-4).asDiagonal()));
   REQUIRE(W.has_value());
   return *W;
 }

@@ -210,12 +210,12 @@ TEST_CASE("range_bearing: not evaluable at zero range", "[range_bearing]") {
 TEST_CASE("range_bearing: sqrtInformation gives W with Wᵀ W = Σ⁻¹", "[range_bearing]") {
   Eigen::Matrix2d cov;
   cov << 0.04, 0.003, 0.003, 0.0009;
-  const auto W = wolfpack::range_bearing::sqrtInformation(cov);
+  const auto W = wolfpack::sqrtInformation(cov);
   REQUIRE(W.has_value());
   CHECK((W->transpose() * *W * cov - Eigen::Matrix2d::Identity()).norm() < 1e-12);
   CHECK((*W)(0, 1) == 0.0);  // lower triangular
   Eigen::Matrix2d singular;
   singular << 1.0, 1.0, 1.0, 1.0;
-  CHECK_FALSE(wolfpack::range_bearing::sqrtInformation(singular).has_value());
-  CHECK_FALSE(wolfpack::range_bearing::sqrtInformation(Eigen::Matrix2d(-Eigen::Matrix2d::Identity())).has_value());
+  CHECK_FALSE(wolfpack::sqrtInformation(singular).has_value());
+  CHECK_FALSE(wolfpack::sqrtInformation(Eigen::Matrix2d(-Eigen::Matrix2d::Identity())).has_value());
 }

@@ -13,9 +13,10 @@
 //  * c must stay away from b = 0; the guess c̄ comes from the sensor's parameters.
 #pragma once
 
-#include <wolfpack/motion/motion_model.hpp>
 #include <wolfpack/motion/models/odom2d.hpp>
 #include <wolfpack/motion/models/planar.hpp>
+#include <wolfpack/motion/motion_model.hpp>
+#include <wolfpack/state/state_key.hpp>
 
 #include <Eigen/Core>
 
@@ -36,6 +37,7 @@ class DiffDrive : public PlanarModelBase<S> {
   static constexpr int kCalibratedDim = 2;
   static constexpr int kCalibDim = 3;
   static constexpr bool kDynamicCalib = false;
+  using CalibKey = key::Intrinsics<3>;  // (r_L, r_R, b), a static sensor block (factor/motion_factor_blocks.hpp)
   using Data = Eigen::Matrix<S, 2, 1>;
   using Calibrated = Eigen::Matrix<S, 2, 1>;
   using Calib = Eigen::Matrix<S, 3, 1>;

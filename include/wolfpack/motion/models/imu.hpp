@@ -27,6 +27,7 @@
 #include <wolfpack/lie/so3.hpp>
 #include <wolfpack/motion/motion_model.hpp>
 #include <wolfpack/motion/pose_types.hpp>
+#include <wolfpack/state/state_key.hpp>
 
 #include <Eigen/Core>
 
@@ -58,6 +59,7 @@ class Imu {
   static constexpr int kDeltaDim = 9;       // (Δp, Δv, Δθ)
   static constexpr int kStateDim = 9;       // (p, v, θ)
   static constexpr bool kDynamicCalib = true;
+  using CalibKey = key::ImuBias;  // the calibration's block in the tree (factor/motion_factor_blocks.hpp)
 
   using Vec3 = Eigen::Matrix<S, 3, 1>;
   using Mat3 = Eigen::Matrix<S, 3, 3>;

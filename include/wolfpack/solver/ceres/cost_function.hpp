@@ -8,7 +8,7 @@
 // Sizes, block groups and the conversion are compile-time; Evaluate allocates nothing.
 //
 // A factor (the concept `TangentFactor`) describes its blocks and fills tangent Jacobians:
-//   struct MyFactor : FactorTypes<3, lie::R2d, lie::SO2d> {   // kResidualDim, Groups (problem/factor.hpp)
+//   struct MyFactor : FactorTypes<3, lie::R2d, lie::SO2d> {   // kResidualDim, Groups (factor/factor.hpp)
 //     bool operator()(const lie::Map<const lie::R2d>& p, const lie::Map<const lie::SO2d>& R,
 //                     Residual& r, Jacobian<lie::R2d>* J_r_p, Jacobian<lie::SO2d>* J_r_R) const;
 //   };
@@ -35,8 +35,8 @@
 
 #include <wolfpack/solver/ceres/ambient.hpp>
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/lie/map.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/meta/type_list.hpp>
 
 #include <ceres/sized_cost_function.h>
@@ -50,7 +50,7 @@
 
 namespace wolfpack::ceres_backend {
 
-/// The vocabulary of a factor over blocks of groups G... (problem/factor.hpp): derive from it.
+/// The vocabulary of a factor over blocks of groups G... (factor/factor.hpp): derive from it.
 template <int ResidualDim, class... G>
 using FactorBlocks = FactorTypes<ResidualDim, G...>;
 using wolfpack::TangentFactor;

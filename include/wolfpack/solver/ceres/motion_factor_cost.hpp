@@ -2,7 +2,7 @@
 // function over the tree's P, [V,] O and calibration blocks.
 //
 // What: MotionCostFunction<Model> is the ceres::SizedCostFunction (CostFunctionOf) of
-// MotionFactorBlocks<Model> (problem/motion_factor_blocks.hpp, which lists the blocks and their order).
+// MotionFactorBlocks<Model> (factor/motion_factor_blocks.hpp, which lists the blocks and their order).
 //
 // Minimal use:
 //   using Cost = ceres_backend::MotionCostFunction<motion::Imu<double>>;
@@ -16,7 +16,7 @@
 //    the others. (ceres::EigenQuaternionManifold also converges, but in its own tangent: manifold.hpp.)
 #pragma once
 
-#include <wolfpack/problem/motion_factor_blocks.hpp>
+#include <wolfpack/factor/motion_factor_blocks.hpp>
 #include <wolfpack/solver/ceres/cost_function.hpp>
 
 namespace wolfpack::ceres_backend {

@@ -1,7 +1,7 @@
 // wolfpack/plugins/absolute/pose_factor.hpp — absolute (prior or GNSS-like) measurements of a frame's
 // position, or of its whole pose, in the world frame, in 2D and 3D.
 //
-// What: two factors on a frame's P and O blocks (problem/factor.hpp), for Space2d and Space3d:
+// What: two factors on a frame's P and O blocks (factor/factor.hpp), for Space2d and Space3d:
 //   AbsolutePose<Space>      blocks (P, O), residual dimension 3 (2D) / 6 (3D):
 //                            r = W · [ p − p_meas ; R ⊖ R_meas ],  R ⊖ R_meas = Log(R_meas⁻¹ R)
 //                            J_r_p = W·[I ; 0],  J_r_o = W·[0 ; Jr⁻¹(R ⊖ R_meas)]
@@ -26,10 +26,10 @@
 //  * A pose prior fixes the gauge of a problem; one prior per problem is the usual case.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/lie/map.hpp>
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/state/space.hpp>
 #include <wolfpack/state/state_key.hpp>
 

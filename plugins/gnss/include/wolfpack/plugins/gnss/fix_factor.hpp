@@ -7,7 +7,7 @@
 //     r = W (p_w_b + R_w_b p_b_a − z),      WᵀW = Σ⁻¹ (Σ the fix covariance, ENU, m²).
 // Tangent Jacobians, right convention (docs/conventions.md: R ⊕ δθ = R Exp(δθ)):
 //     J_r_p = W,   J_r_q = −W R [p_b_a]×,   J_r_l = W R.
-// It is a wolfpack factor (problem/factor.hpp): FactorOn<Space3d, 3, FrameBlock<P>, FrameBlock<O>,
+// It is a wolfpack factor (factor/factor.hpp): FactorOn<Space3d, 3, FrameBlock<P>, FrameBlock<O>,
 // SensorBlock<ExtrinsicP>>, so the Ceres adapter takes it as is (CostFunctionOf<FixFactor>).
 //
 // Minimal use:
@@ -37,12 +37,12 @@
 //    covariance in m² first (NED → ENU swaps the first two axes and negates the third).
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/lie/map.hpp>
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/lie/so3.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
 #include <wolfpack/motion/detail/fixed_size.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/state/space.hpp>
 #include <wolfpack/state/state_key.hpp>
 
@@ -53,17 +53,6 @@
 
 namespace wolfpack::gnss {
 
-/// W (lower triangular) with WᵀW = cov⁻¹; std::nullopt when cov is not finite, not symmetric
-/// (|cov − covᵀ| > 1e-9·max|cov|) or not positive definite.
-inline std::optional<Eigen::Matrix3d> sqrtInfoFromCovariance(const Eigen::Matrix3d& cov) {
-  if (!cov.allFinite()) return std::nullopt;
-  const double scale = cov.cwiseAbs().maxCoeff();
-  if ((cov - cov.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) return std::nullopt;
-  Eigen::Matrix3d W;
-  if (!motion::detail::lowerSqrtInformation(cov, W)) return std::nullopt;
-  return W;
-}
-
 struct FixFactor : FactorOn<Space3d, 3, FrameBlock<key::P>, FrameBlock<key::O>, SensorBlock<key::ExtrinsicP>> {
   static constexpr meta::FixedString kName{"GnssFix"};
 
@@ -72,7 +61,7 @@ struct FixFactor : FactorOn<Space3d, 3, FrameBlock<key::P>, FrameBlock<key::O>, 
 
   /// The factor of fix z with covariance cov (ENU, m²); std::nullopt if cov is not SPD.
   static std::optional<FixFactor> fromCovariance(const Eigen::Vector3d& z, const Eigen::Matrix3d& cov) {
-    const auto W = sqrtInfoFromCovariance(cov);
+    const auto W = sqrtInformation(cov);  // factor/factor.hpp
     if (!W) return std::nullopt;
     FixFactor f;
     f.z = z;

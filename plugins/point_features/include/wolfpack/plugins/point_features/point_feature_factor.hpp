@@ -9,7 +9,7 @@
 // from lie/'s act() and inverse() Jacobians. PointFeature2d = PointFeature<Space2d>.
 //
 // Minimal use:
-//   const auto W = sqrtInformation(Eigen::Matrix2d(Sigma_i + Sigma_j));      // problem/factor.hpp
+//   const auto W = sqrtInformation(Eigen::Matrix2d(Sigma_i + Sigma_j));      // factor/factor.hpp
 //   PointFeature2d f(z_i, z_j, *W);
 //   Eigen::Vector2d r = f.residual(p_i, R_i, p_j, R_j);        // zero at the truth; any scalar
 //   // Ceres: ceres_backend::CostFunctionOf<PointFeature2d> (solver/ceres/cost_function.hpp)
@@ -24,10 +24,10 @@
 //    for isotropic Σ_i only.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/lie/map.hpp>
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/state/space.hpp>
 #include <wolfpack/state/state_key.hpp>
 

@@ -15,9 +15,9 @@
 //  * Ids must be unique within a capture: a repeated id continues one track only (the first).
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/motion/status.hpp>
 #include <wolfpack/plugins/point_features/point_feature_factor.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/problem/processors/feature_tracker.hpp>
 
 #include <Eigen/Core>

@@ -10,10 +10,10 @@
 // with W = sqrt_info (Wᵀ W = Σ⁻¹) and the tangent Jacobians of r w.r.t. every block (right
 // convention, docs/conventions.md), chained from lie/'s inverse() and act() Jacobians.
 // range_bearing::landmarkFromObservation() is the inverse model (a new landmark's first estimate);
-// range_bearing::sqrtInformation() turns a measurement covariance into W.
+// wolfpack::sqrtInformation() (factor/factor.hpp) turns a measurement covariance into W.
 //
 // Minimal use:
-//   const auto W = range_bearing::sqrtInformation(Eigen::Matrix2d(Eigen::Vector2d(0.01, 1e-4).asDiagonal()));
+//   const auto W = sqrtInformation(Eigen::Matrix2d(Eigen::Vector2d(0.01, 1e-4).asDiagonal()));
 //   RangeBearing2d f(Eigen::Vector2d(range, bearing), *W);       // W empty: Σ not positive definite
 //   Eigen::Vector2d l0 = range_bearing::landmarkFromObservation(p, o, ps, os, f.z);
 //   Eigen::Vector2d r = f.residual(p, o, ps, os, lie::R2d(l0));    // zero; any scalar (double, Jet)
@@ -32,12 +32,12 @@
 //    observation no factor.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/lie/map.hpp>
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/lie/so2.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
 #include <wolfpack/plugins/range_bearing/point_landmark.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/state/space.hpp>
 #include <wolfpack/state/state_key.hpp>
 
@@ -124,7 +124,7 @@ struct RangeBearing2d : FactorOn<Space2d, 2, FrameBlock<key::P>, FrameBlock<key:
     return r;
   }
 
-  /// The solver's call (problem/factor.hpp): blocks viewed in place, tangent Jacobians.
+  /// The solver's call (factor/factor.hpp): blocks viewed in place, tangent Jacobians.
   bool operator()(const lie::Map<const lie::R2d>& p, const lie::Map<const lie::SO2d>& o,
                   const lie::Map<const lie::R2d>& ps, const lie::Map<const lie::SO2d>& os,
                   const lie::Map<const lie::R2d>& l, Residual& r, Jacobian<lie::R2d>* J_p, Jacobian<lie::SO2d>* J_o,
@@ -143,8 +143,6 @@ inline Eigen::Vector2d landmarkFromObservation(const lie::R2d& p, const lie::SO2
   return p.coeffs() + o.act(ps.coeffs() + os.act(l_s));
 }
 
-/// W with Wᵀ W = Σ⁻¹ (problem/factor.hpp).
-using wolfpack::sqrtInformation;
 
 }  // namespace range_bearing
 

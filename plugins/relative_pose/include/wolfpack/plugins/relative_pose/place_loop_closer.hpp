@@ -10,7 +10,7 @@
 //     T_c⁻¹ T_j = [R_cᵀ(p_j − p_c) ; Log(R_cᵀ R_j)] (relative_pose::relativePose, whose Jacobians
 //     carry both covariances: Σ = J_c Σ_c J_cᵀ + J_j Σ_j J_jᵀ), and rejects it when that relative
 //     translation is longer than kMaxRange (the sensor's reach: a longer one is perceptual aliasing);
-//   * factor: RelativePose<Space2d> with W from sqrtInformation(Σ) (problem/factor.hpp).
+//   * factor: RelativePose<Space2d> with W from sqrtInformation(Σ) (factor/factor.hpp).
 //
 // Minimal use:
 //   using Places = Sensor<"place", PlaceSensor, PlaceLoopCloser>;
@@ -24,10 +24,10 @@
 //  * place < 0 means "no place recognized": such a datum is stored but never similar to anything.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/lie/so2.hpp>
 #include <wolfpack/plugins/relative_pose/relative_pose_factor.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/problem/processors/loop_closer.hpp>
 #include <wolfpack/state/space.hpp>
 

@@ -26,10 +26,10 @@
 //  * The rotation error wraps at π (2D) / |θ| = π (3D): a measurement more than π off pulls the short way.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/lie/map.hpp>
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/state/space.hpp>
 #include <wolfpack/state/state_key.hpp>
 

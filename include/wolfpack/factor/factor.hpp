@@ -1,4 +1,4 @@
-// wolfpack/problem/factor.hpp — what a factor type is: its residual size, the places of its state
+// wolfpack/factor/factor.hpp — what a factor type is: its residual size, the places of its state
 // blocks, and the signature the solver calls.
 //
 // What: a factor is a small copyable value (its measurement, its square-root information, options)
@@ -129,10 +129,13 @@ struct FrameKeysImpl<meta::TypeList<Ps...>> {
 template <class Factor>
 using FactorFrameKeys = typename detail::FrameKeysImpl<typename Factor::Blocks>::type;
 
-/// W with Wᵀ W = Σ⁻¹ (W = L⁻¹, lower triangular, Σ = L Lᵀ): a factor's square-root information;
-/// empty when Σ is not positive definite. Reads the lower triangle of Σ only.
+/// W with Wᵀ W = Σ⁻¹ (W = L⁻¹, lower triangular, Σ = L Lᵀ): a factor's square-root information,
+/// the one helper every factor and plugin uses; empty when Σ is not finite, not symmetric
+/// (|Σ − Σᵀ| > 1e-9·max|Σ|) or not positive definite — such a Σ is never silently used.
 template <int N>
 std::optional<Eigen::Matrix<double, N, N>> sqrtInformation(const Eigen::Matrix<double, N, N>& cov) {
+  if (!cov.allFinite()) return std::nullopt;
+  if ((cov - cov.transpose()).cwiseAbs().maxCoeff() > 1e-9 * cov.cwiseAbs().maxCoeff()) return std::nullopt;
   Eigen::Matrix<double, N, N> W;
   if (!motion::detail::lowerSqrtInformation(cov, W)) return std::nullopt;
   return W;

@@ -1,5 +1,5 @@
-// wolfpack/problem/motion_factor_blocks.hpp — motion::MotionFactor<Model> as a factor over the
-// tree's P, [V,] O and calibration blocks (problem/factor.hpp), with no solver dependency.
+// wolfpack/factor/motion_factor_blocks.hpp — motion::MotionFactor<Model> as a factor over the
+// tree's P, [V,] O and calibration blocks (factor/factor.hpp), with no solver dependency.
 //
 // What: MotionFactorBlocks<Model> wraps one motion::MotionFactor<Model> and splits its decoupled
 // states into blocks:
@@ -30,14 +30,13 @@
 //  * DiffDrive's calibration block is static: share one c block among all the factors of a sensor.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/lie/so2.hpp>
 #include <wolfpack/lie/so3.hpp>
 #include <wolfpack/meta/type_list.hpp>
-#include <wolfpack/motion/models/imu.hpp>
 #include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/pose_types.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/state/state_key.hpp>
 
 #include <Eigen/Core>
@@ -143,14 +142,18 @@ using MotionPlaces =
 
 }  // namespace detail
 
-/// The key of a motion model's calibration block: the IMU bias for Imu, Intrinsics<kCalibDim> otherwise.
+/// The key of a motion model's calibration block: the model's own `CalibKey` (Imu: ImuBias,
+/// DiffDrive: Intrinsics<3>); a model without calibration (kCalibDim 0) needs none.
 template <class Model>
 struct MotionCalibKey {
-  using type = key::Intrinsics<(Model::kCalibDim > 0 ? Model::kCalibDim : 1)>;
+  static_assert(Model::kCalibDim == 0, "wolfpack::MotionCalibKey: a motion model with a calibration (kCalibDim > 0) "
+                                       "declares its block's key, e.g. `using CalibKey = key::Intrinsics<3>;`");
+  using type = key::Intrinsics<1>;  // never a block: MotionPlaces makes no calibration place for kCalibDim 0
 };
-template <class S>
-struct MotionCalibKey<motion::Imu<S>> {
-  using type = key::ImuBias;
+template <class Model>
+  requires requires { typename Model::CalibKey; }
+struct MotionCalibKey<Model> {
+  using type = typename Model::CalibKey;
 };
 
 template <class Model, class Blocks = detail::MotionBlocks<Model>>
