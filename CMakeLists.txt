@@ -49,12 +49,25 @@ if(nlohmann_json_FOUND)
 endif()
 
 # --- wolfpack::ceres: solver/ceres/ (Ceres + SuiteSparse) ---
+# A compiled library: the back-end's tree-independent half (the mirror, the solve, the solver
+# thread: src/solver/ceres/engine_core.cpp) is compiled once here, not in every TU that names a
+# Problem. The firmware-safe core above stays header-only.
 find_package(Ceres 2.1 QUIET)
 if(Ceres_FOUND)
-  add_library(wolfpack_ceres INTERFACE)
+  add_library(wolfpack_ceres STATIC src/solver/ceres/engine_core.cpp)
   add_library(wolfpack::ceres ALIAS wolfpack_ceres)
-  set_target_properties(wolfpack_ceres PROPERTIES EXPORT_NAME ceres)
-  target_link_libraries(wolfpack_ceres INTERFACE wolfpack Ceres::ceres)
+  set_target_properties(wolfpack_ceres PROPERTIES EXPORT_NAME ceres POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(wolfpack_ceres PUBLIC wolfpack Ceres::ceres)
+  if(PROJECT_IS_TOP_LEVEL)
+    target_compile_options(wolfpack_ceres PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  endif()
+  # Instrumented like the tests that link it (tests/CMakeLists.txt): its mutex, thread and mirror are
+  # what ThreadSanitizer checks, and Eigen's heap layout must match across the two (ASan).
+  if(WOLFPACK_SANITIZE)
+    target_compile_options(wolfpack_ceres PRIVATE -fsanitize=${WOLFPACK_SANITIZE} -fno-omit-frame-pointer
+                                                  -fno-sanitize-recover=all)
+    target_compile_definitions(wolfpack_ceres PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  endif()
 endif()
 
 # --- install + export ---

@@ -222,4 +222,23 @@ TEST_CASE("problem: a dual-rate window keeps recent keyframes dense and older on
   CHECK(r.solved);
 }
 
+// Issue 14: startSolve() on a back-end without a solver thread set a request nobody served, and
+// covariance() then waited for it for ever. Now it solves at once; poll() writes the estimate back.
+TEST_CASE("problem: startSolve() without a solver thread solves at once; covariance() and poll() answer") {
+  World w;
+  Estimator est(hello::params(false));
+  REQUIRE_FALSE(est.backend().params().threaded);
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  run(est, w, 3.0);
+  est.startSolve();
+  Eigen::MatrixXd P;
+  REQUIRE(est.backend().covariance(est.tree(), Estimator::TreeT::ref(est.tree().firstFrame()), 0, P));
+  CHECK(P.rows() == 2);
+  CHECK(P(0, 0) > 0);
+  CHECK(P(0, 0) < 0.01 * 0.01 * 1.0001);  // the first frame's prior bounds it
+  REQUIRE(est.poll());
+  CHECK(est.backend().lastReport().solved);
+  CHECK_FALSE(est.poll());  // one solve, one result
+}
+
 }  // namespace wolfpack::test

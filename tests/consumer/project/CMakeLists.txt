@@ -54,3 +54,11 @@ foreach(_plugin IN LISTS wolfpack_PLUGINS)
 endforeach()
 target_sources(consumer PRIVATE plugins.cpp)
 message(STATUS "plugins: ${wolfpack_PLUGINS}")
+
+# wolfpack::ceres is a compiled library: its archive is installed and links.
+if(TARGET wolfpack::ceres)
+  target_sources(consumer PRIVATE ceres.cpp)
+  target_link_libraries(consumer PRIVATE wolfpack::ceres)
+else()
+  message(FATAL_ERROR "the installed wolfpack has no wolfpack::ceres (Ceres was found when it was built)")
+endif()

@@ -8,12 +8,15 @@
 #endif
 
 std::size_t driveWithPlugins();  // plugins.cpp
+bool ceresLibraryWorks();         // ceres.cpp
 
 int main() {
   std::printf("consumer built against the installed wolfpack %s\n", WOLFPACK_CONSUMER_VERSION);
   const std::size_t keyframes = driveWithPlugins();
   std::printf("a Problem from the installed odometry and absolute plugins made %zu keyframes\n", keyframes);
   if (keyframes < 2) return 1;
+  if (!ceresLibraryWorks()) return 1;
+  std::printf("the installed wolfpack::ceres library links and runs\n");
 #ifdef WOLFPACK_CONSUMER_HAS_SO3
   using wolfpack::lie::SO3d;
   const SO3d::Tangent tau(0.1, -0.2, 0.3);

@@ -3,7 +3,9 @@
 //
 // What: CeresBackend is the Problem's back-end slot; its Engine<Tree> keeps one ceres::Problem in
 // step with the tree by draining the tree's change log (tree.hpp Event) at each solve: blocks and
-// factors are added and removed one by one (enable_fast_removal), never rebuilt. Each block gets
+// factors are added and removed one by one (enable_fast_removal), never rebuilt. Engine<Tree> is
+// only the tree-typed half (events -> Ops, results -> blocks); the solver side is EngineCore
+// (engine_core.hpp), compiled once into the wolfpack::ceres library. Each block gets
 // the LieManifold of its group (one shared instance per group; none for Rn), a fixed block is
 // constant, a block's prior becomes a residual W(x ⊖ mean). Factors become CostFunctionOf<F>
 // (cost_function.hpp) with the loss the tree gives them (Huber, Cauchy, SoftLOne, Arctan, Tukey).
@@ -26,43 +28,30 @@
 //  * The estimate written back is that of the changes drained at startSolve(): blocks made later
 //    keep their initial guess until the next solve.
 //  * covariance() waits for a running or requested solve (it reads the solver's own problem).
+//  * Without Params::threaded, startSolve() solves at once (there is no thread to hand it to) and
+//    poll() writes the estimate back.
 #pragma once
 
 #include <wolfpack/solver/ceres/backend_params.hpp>
 #include <wolfpack/solver/ceres/cost_function.hpp>
+#include <wolfpack/solver/ceres/engine_core.hpp>
 #include <wolfpack/solver/ceres/manifold.hpp>
 #include <wolfpack/tree/tree.hpp>
 
-#include <ceres/ceres.h>
-
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/LU>
 
-#include <algorithm>
-#include <chrono>
-#include <condition_variable>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <mutex>
-#include <string>
-#include <thread>
+#include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
 #include <vector>
 
 namespace wolfpack {
-
-/// What one solve did.
-struct SolveReport {
-  bool solved = false;  // false: nothing to solve (no residual) or the solver failed
-  int iterations = 0;
-  double initial_cost = 0, final_cost = 0;
-  double seconds = 0;       // wall time of ceres::Solve
-  std::size_t blocks = 0, residuals = 0;
-  std::string brief;        // ceres::Solver::Summary::BriefReport()
-};
-
 namespace ceres_backend {
 
 /// A block's prior as a TangentFactor: r = W (x ⊖ mean), J = W · J_(x⊖mean)_x.
@@ -80,73 +69,28 @@ struct PriorFactor : FactorTypes<G::kTangentDim, G> {
   }
 };
 
-inline std::size_t refHash(const tree::NodeRef& r) {
-  return (std::size_t(r.index) << 20) ^ (std::size_t(r.generation) << 4) ^ std::size_t(r.type) ^
-         (std::size_t(r.kind) << 60);
-}
-struct RefHash {
-  std::size_t operator()(const tree::NodeRef& r) const { return refHash(r); }
-};
-
-inline ::ceres::LossFunction* makeLoss(const tree::Loss& l) {
-  switch (l.kind) {
-    case tree::Loss::Kind::kNone: return nullptr;
-    case tree::Loss::Kind::kHuber: return new ::ceres::HuberLoss(l.scale);
-    case tree::Loss::Kind::kCauchy: return new ::ceres::CauchyLoss(l.scale);
-    case tree::Loss::Kind::kSoftLOne: return new ::ceres::SoftLOneLoss(l.scale);
-    case tree::Loss::Kind::kArctan: return new ::ceres::ArctanLoss(l.scale);
-    case tree::Loss::Kind::kTukey: return new ::ceres::TukeyLoss(l.scale);
-  }
-  return nullptr;
-}
-
 template <class TreeT>
 class Engine {
  public:
   using Params = BackendParams;
 
-  explicit Engine(const Params& p) : params_(p), problem_(problemOptions()) {
-    if (params_.threaded) worker_ = std::thread([this] { run(); });
-  }
-  Engine(const Engine&) = delete;
-  Engine& operator=(const Engine&) = delete;
-  ~Engine() {
-    if (worker_.joinable()) {
-      {
-        std::lock_guard lock(mutex_);
-        stop_ = true;
-      }
-      wake_.notify_all();
-      worker_.join();
-    }
-  }
+  explicit Engine(const Params& p) : core_(p) {}
 
-  const Params& params() const { return params_; }
+  const Params& params() const { return core_.params(); }
 
   /// Drains the tree's change log into the solver's queue (main thread).
-  void update(TreeT& tree) {
-    std::vector<Op> ops = translate(tree);
-    std::lock_guard lock(mutex_);
-    for (auto& op : ops) inbox_.push_back(std::move(op));
-  }
+  void update(TreeT& tree) { core_.enqueue(translate(tree)); }
 
   /// Synchronous: update, solve, write back.
   SolveReport solve(TreeT& tree) {
-    if (params_.threaded) {
-      startSolve(tree);
-      std::unique_lock lock(mutex_);
-      done_.wait(lock, [&] { return results_ready_; });
-      lock.unlock();
-      poll(tree);
-      return last_report_;
-    }
     update(tree);
-    std::vector<Op> ops;
-    {
-      std::lock_guard lock(mutex_);
-      ops.swap(inbox_);
+    SolveResults results;
+    if (params().threaded) {
+      core_.requestSolve();
+      results = core_.waitResults();
+    } else {
+      results = core_.solveQueued();
     }
-    Results results = applyAndSolve(std::move(ops));
     writeBack(tree, results);
     last_report_ = results.report;
     return last_report_;
@@ -155,31 +99,19 @@ class Engine {
   /// Threaded: hand the changes to the solver thread and return.
   void startSolve(TreeT& tree) {
     update(tree);
-    {
-      std::lock_guard lock(mutex_);
-      requested_ = true;
-    }
-    wake_.notify_all();
+    core_.requestSolve();
   }
 
-  /// Threaded: writes back a finished solve's estimate; false if none finished since the last poll.
+  /// Writes back a finished solve's estimate; false if none finished since the last poll.
   bool poll(TreeT& tree) {
-    Results results;
-    {
-      std::lock_guard lock(mutex_);
-      if (!results_ready_) return false;
-      results = std::move(results_);
-      results_ready_ = false;
-    }
+    SolveResults results;
+    if (!core_.takeResults(results)) return false;
     writeBack(tree, results);
     last_report_ = results.report;
     return true;
   }
 
-  bool busy() const {
-    std::lock_guard lock(mutex_);
-    return requested_ || solving_;
-  }
+  bool busy() const { return core_.busy(); }
   const SolveReport& lastReport() const { return last_report_; }
   std::size_t numBlocks() const { return live_.size(); }
   std::size_t numFactors() const { return factors_sent_.size(); }
@@ -187,53 +119,10 @@ class Engine {
   /// The tangent covariance of one active block (after a solve); false if it is not in the solver
   /// or Ceres cannot compute it (rank deficient).
   bool covariance(TreeT& tree, tree::NodeRef owner, std::size_t key, Eigen::MatrixXd& out) {
-    const std::uint64_t s = tree.serialOf(owner, key);
-    std::unique_lock lock(mutex_);
-    done_.wait(lock, [&] { return !solving_ && !requested_; });  // the latest changes are in the mirror
-    auto it = mirror_.find(s);
-    if (s == 0 || it == mirror_.end() || problem_.IsParameterBlockConstant(it->second.values.data())) return false;
-    ::ceres::Covariance::Options opt;
-    ::ceres::Covariance cov(opt);
-    double* x = it->second.values.data();
-    std::vector<std::pair<const double*, const double*>> pairs{{x, x}};
-    if (!cov.Compute(pairs, &problem_)) return false;
-    const int n = problem_.ParameterBlockTangentSize(x);
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m(n, n);
-    if (!cov.GetCovarianceBlockInTangentSpace(x, x, m.data())) return false;
-    out = m;
-    return true;
+    return core_.covariance(tree.serialOf(owner, key), out);
   }
 
  private:
-  struct Op {
-    enum class Kind : std::uint8_t { kAddBlock, kRemoveBlock, kSetFixed, kSetPrior, kSetValue, kAddFactor, kRemoveFactor };
-    explicit Op(Kind k) : kind(k) {}
-    Kind kind;
-    std::uint64_t serial = 0;
-    std::vector<double> values;
-    bool fixed = false;
-    ::ceres::Manifold* manifold = nullptr;
-    std::unique_ptr<::ceres::CostFunction> cost;  // the factor's, or the block's prior (null: none)
-    tree::NodeRef factor;
-    std::vector<std::uint64_t> blocks;
-    tree::Loss loss;
-  };
-  struct MirrorBlock {
-    std::vector<double> values;
-    ::ceres::ResidualBlockId prior = nullptr;
-  };
-  struct Results {
-    std::vector<std::pair<std::uint64_t, std::vector<double>>> values;
-    SolveReport report;
-  };
-
-  static ::ceres::Problem::Options problemOptions() {
-    ::ceres::Problem::Options o;
-    o.enable_fast_removal = true;
-    o.manifold_ownership = ::ceres::DO_NOT_TAKE_OWNERSHIP;  // one shared manifold per group
-    return o;
-  }
-
   template <class G>
   static ::ceres::Manifold* manifoldOf() {
     if constexpr (G::kAmbientDim == G::kTangentDim && requires { G::kDim; }) {
@@ -322,114 +211,8 @@ class Engine {
     return out;
   }
 
-  // Applies the operations to the mirror and solves (main thread in sync mode, else the solver thread).
-  Results applyAndSolve(std::vector<Op> ops) {
-    for (Op& op : ops) apply(op);
-    Results r;
-    r.report.blocks = mirror_.size();
-    r.report.residuals = static_cast<std::size_t>(problem_.NumResidualBlocks());
-    if (problem_.NumResidualBlocks() > 0) {
-      ::ceres::Solver::Options o;
-      o.max_num_iterations = params_.max_iterations;
-      o.function_tolerance = params_.function_tolerance;
-      o.gradient_tolerance = params_.gradient_tolerance;
-      o.parameter_tolerance = params_.parameter_tolerance;
-      o.max_solver_time_in_seconds = params_.max_solver_time;
-      o.num_threads = params_.num_threads;
-      o.linear_solver_type = linearSolver(params_.linear_solver);
-      o.trust_region_strategy_type =
-          params_.trust_region == TrustRegion::kDogleg ? ::ceres::DOGLEG : ::ceres::LEVENBERG_MARQUARDT;
-      o.initial_trust_region_radius = params_.initial_trust_region_radius;
-      o.max_trust_region_radius = std::max(o.max_trust_region_radius, o.initial_trust_region_radius);
-      o.sparse_linear_algebra_library_type = ::ceres::SUITE_SPARSE;
-      o.logging_type = ::ceres::SILENT;
-      o.check_gradients = params_.check_gradients;
-      ::ceres::Solver::Summary summary;
-      const auto t0 = std::chrono::steady_clock::now();
-      ::ceres::Solve(o, &problem_, &summary);
-      r.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      r.report.solved = summary.IsSolutionUsable();
-      r.report.iterations = static_cast<int>(summary.iterations.size());
-      r.report.initial_cost = summary.initial_cost;
-      r.report.final_cost = summary.final_cost;
-      r.report.brief = summary.BriefReport();
-      if (!r.report.solved) r.report.brief += "\n" + summary.message;
-    }
-    r.values.reserve(mirror_.size());
-    for (const auto& [serial, block] : mirror_) r.values.emplace_back(serial, block.values);
-    return r;
-  }
-
-  static ::ceres::LinearSolverType linearSolver(LinearSolver s) {
-    switch (s) {
-      case LinearSolver::kSparseNormalCholesky: return ::ceres::SPARSE_NORMAL_CHOLESKY;
-      case LinearSolver::kDenseQr: return ::ceres::DENSE_QR;
-      case LinearSolver::kDenseNormalCholesky: return ::ceres::DENSE_NORMAL_CHOLESKY;
-      case LinearSolver::kDenseSchur: return ::ceres::DENSE_SCHUR;
-      case LinearSolver::kSparseSchur: return ::ceres::SPARSE_SCHUR;
-    }
-    return ::ceres::SPARSE_NORMAL_CHOLESKY;  // not reached: the switch names every enumerator (-Wswitch)
-  }
-
-  void apply(Op& op) {
-    switch (op.kind) {
-      case Op::Kind::kAddBlock: {
-        MirrorBlock& b = mirror_[op.serial];
-        b.values = std::move(op.values);
-        double* x = b.values.data();
-        problem_.AddParameterBlock(x, static_cast<int>(b.values.size()), op.manifold);
-        if (op.fixed) problem_.SetParameterBlockConstant(x);
-        if (op.cost) b.prior = problem_.AddResidualBlock(op.cost.release(), nullptr, x);
-        return;
-      }
-      case Op::Kind::kRemoveBlock: {
-        auto it = mirror_.find(op.serial);
-        if (it == mirror_.end()) return;
-        if (it->second.prior) problem_.RemoveResidualBlock(it->second.prior);
-        problem_.RemoveParameterBlock(it->second.values.data());
-        mirror_.erase(it);
-        return;
-      }
-      case Op::Kind::kSetFixed: {
-        auto it = mirror_.find(op.serial);
-        if (it == mirror_.end()) return;
-        if (op.fixed)
-          problem_.SetParameterBlockConstant(it->second.values.data());
-        else
-          problem_.SetParameterBlockVariable(it->second.values.data());
-        return;
-      }
-      case Op::Kind::kSetPrior: {
-        auto it = mirror_.find(op.serial);
-        if (it == mirror_.end()) return;
-        if (it->second.prior) problem_.RemoveResidualBlock(it->second.prior);
-        it->second.prior = op.cost ? problem_.AddResidualBlock(op.cost.release(), nullptr, it->second.values.data()) : nullptr;
-        return;
-      }
-      case Op::Kind::kSetValue: {
-        auto it = mirror_.find(op.serial);
-        if (it != mirror_.end()) it->second.values = std::move(op.values);  // same size: same buffer
-        return;
-      }
-      case Op::Kind::kAddFactor: {
-        std::vector<double*> x;
-        x.reserve(op.blocks.size());
-        for (std::uint64_t s : op.blocks) x.push_back(mirror_.at(s).values.data());
-        residuals_[op.factor] = problem_.AddResidualBlock(op.cost.release(), makeLoss(op.loss), x);
-        return;
-      }
-      case Op::Kind::kRemoveFactor: {
-        auto it = residuals_.find(op.factor);
-        if (it == residuals_.end()) return;
-        problem_.RemoveResidualBlock(it->second);
-        residuals_.erase(it);
-        return;
-      }
-    }
-  }
-
   // Copies the solver's values into the tree blocks that still carry the serial they were solved under.
-  void writeBack(TreeT& tree, const Results& r) {
+  void writeBack(TreeT& tree, const SolveResults& r) {
     for (const auto& [serial, values] : r.values) {
       auto it = live_.find(serial);
       if (it == live_.end()) continue;
@@ -439,38 +222,10 @@ class Engine {
     }
   }
 
-  void run() {
-    std::unique_lock lock(mutex_);
-    for (;;) {
-      wake_.wait(lock, [&] { return stop_ || requested_; });
-      if (stop_) return;
-      requested_ = false;
-      solving_ = true;
-      std::vector<Op> ops;
-      ops.swap(inbox_);
-      lock.unlock();
-      Results r = applyAndSolve(std::move(ops));
-      lock.lock();
-      results_ = std::move(r);
-      results_ready_ = true;
-      solving_ = false;
-      done_.notify_all();
-    }
-  }
-
-  Params params_;
-  ::ceres::Problem problem_;                                                    // the mirror's solver
-  std::unordered_map<std::uint64_t, MirrorBlock> mirror_;                      // solver side
-  std::unordered_map<tree::NodeRef, ::ceres::ResidualBlockId, RefHash> residuals_;  // solver side
+  EngineCore core_;                                                                   // the solver side
   std::unordered_map<std::uint64_t, std::pair<tree::NodeRef, std::uint16_t>> live_;  // tree side
   std::unordered_set<tree::NodeRef, RefHash> factors_sent_;                           // tree side
   SolveReport last_report_;
-  mutable std::mutex mutex_;
-  std::condition_variable wake_, done_;
-  std::vector<Op> inbox_;
-  Results results_;
-  bool requested_ = false, solving_ = false, results_ready_ = false, stop_ = false;
-  std::thread worker_;
 };
 
 }  // namespace ceres_backend
