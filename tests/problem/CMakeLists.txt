@@ -6,6 +6,10 @@ wolfpack_add_test(problem_profiler_tests SOURCES profiler_test.cpp)
 # Compile-fail tests: each misuse must be refused with its message (the messages are API too).
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(_cf_flags -std=c++20 -I${PROJECT_SOURCE_DIR}/include -I${PROJECT_SOURCE_DIR}/tests)
+get_property(_cf_plugins GLOBAL PROPERTY WOLFPACK_PLUGINS)
+foreach(_plugin IN LISTS _cf_plugins)  # the cases may compose real plugins
+  list(APPEND _cf_flags -I${PROJECT_SOURCE_DIR}/plugins/${_plugin}/include)
+endforeach()
 foreach(_dir ${_eigen_inc})
   list(APPEND _cf_flags -isystem ${_dir})
 endforeach()

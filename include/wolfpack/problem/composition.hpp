@@ -30,8 +30,8 @@
 //    alone checks nothing.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
-#include <wolfpack/problem/factor.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/state/state_key.hpp>
 
@@ -201,6 +201,27 @@ struct ConcatOf<Get, meta::TypeList<Ts...>> {
   using type = meta::Concat<meta::TypeList<>, Get<Ts>...>;
 };
 
+// A factor's block groups are those of its keys in the Problem's Space (a 2D plugin's factor in a
+// 3D Problem is not: it would fail deep inside the tree or the solver).
+template <class Space, class Factor, class Places>
+struct FitsSpaceImpl : std::true_type {};
+template <class Space, class Factor, class... Ps>
+  requires requires { typename Factor::Groups; }
+struct FitsSpaceImpl<Space, Factor, meta::TypeList<Ps...>>
+    : std::is_same<typename Factor::Groups, meta::TypeList<KeyGroup<typename Ps::KeyType, Space>...>> {};
+template <class Space, class Factor>
+struct CheckFactorSpace {
+  static_assert(FitsSpaceImpl<Space, Factor, typename Factor::Blocks>::value,
+                "wolfpack::Problem<Space, Parts...>: a factor's block groups are not its keys' groups in this Space "
+                "(a 2D plugin in a 3D Problem, or the reverse); compose the processors made for this Space (e.g. "
+                "Odom3dProcessor, AbsolutePoseProcessor<Space3d>)");
+  static constexpr bool value = true;
+};
+template <class Space, class List>
+inline constexpr bool kFactorsFitSpace = false;
+template <class Space, class... Fs>
+inline constexpr bool kFactorsFitSpace<Space, meta::TypeList<Fs...>> = (CheckFactorSpace<Space, Fs>::value && ... && true);
+
 }  // namespace detail
 
 template <class Space, class... Parts>
@@ -219,6 +240,7 @@ struct Composition {
   using FrameKeys = meta::Unique<typename detail::ConcatOf<detail::FrameKeysOf, Processors>::type>;
   using FactorKinds = meta::Unique<typename detail::ConcatOf<detail::FactorsOf, Processors>::type>;
   using LandmarkKinds = meta::Unique<typename detail::ConcatOf<detail::LandmarksOf, Processors>::type>;
+  static_assert(detail::kFactorsFitSpace<Space, FactorKinds>);
 
   template <meta::FixedString Name>
   static constexpr std::size_t kSensorIndex = [] {

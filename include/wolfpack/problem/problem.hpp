@@ -40,6 +40,7 @@
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
 #include <wolfpack/problem/composition.hpp>
+#include <wolfpack/problem/processor.hpp>
 #include <wolfpack/problem/problem_params.hpp>
 #include <wolfpack/problem/tree_manager.hpp>
 #include <wolfpack/state/time_stamp.hpp>
@@ -103,14 +104,18 @@ struct CheckOtherParts {
   static constexpr bool value = true;
 };
 
-template <class P, class Ctx>
-concept HasKeyframeHook = requires(P& p, Ctx& ctx, tree::NodeRef f, TimeStamp t, Duration d) { p.keyframeCreated(ctx, f, t, d); };
-template <class P, class Ctx>
-concept HasGuessHook = requires(P& p, Ctx& ctx, tree::NodeRef f, TimeStamp t) {
-  { p.initialGuess(ctx, f, t) } -> std::convertible_to<bool>;
-};
-template <class P, class Ctx>
-concept HasSolvedHook = requires(P& p, Ctx& ctx) { p.solved(ctx); };
+// A processor that declares `using Data` (an Eigen type: the motion processors) takes one datum of
+// that compile-time size; Eigen would otherwise convert and fail deep inside with
+// YOU_MIXED_MATRICES_OF_DIFFERENT_SIZES.
+template <class Proc, class... Data>
+inline constexpr bool kDatumSizeMatches = true;
+template <class Proc, class D>
+  requires requires {
+    Proc::Data::RowsAtCompileTime;
+    D::RowsAtCompileTime;
+  }
+inline constexpr bool kDatumSizeMatches<Proc, D> =
+    D::RowsAtCompileTime == Proc::Data::RowsAtCompileTime && D::ColsAtCompileTime == Proc::Data::ColsAtCompileTime;
 
 // The index of the element of List whose kName is `name`, or Size<List> when none is.
 template <class List>
@@ -205,6 +210,7 @@ class Problem {
         processors_(makeProcessors(std::make_index_sequence<kNumProcessors>{})),
         manager_(params.manager),
         backend_(params.backend) {
+    static_assert(hooksChecked(std::make_index_sequence<kNumProcessors>{}));  // processor.hpp
     tree_.pruneEmptyParents(params.prune_empty_parents);
     applySensorParams(std::make_index_sequence<kNumSensors>{});
     addInitialMap();
@@ -319,6 +325,10 @@ class Problem {
   bool runProcessor(motion::Status& status, TimeStamp t, const Data&... data) {
     Context<P> ctx(*this);
     using Proc = meta::At<P, Processors>;
+    static_assert(detail::kDatumSizeMatches<Proc, Data...>,
+                  "wolfpack::Problem::process<Name>(t, datum): the datum's size is not its processor's Data size (a "
+                  "motion processor takes its model's Data: Odom2d (dx, dy, dθ) 3, Odom2dTwist (v, ω) 2, DiffDrive "
+                  "(wheel angles) 2, Odom3d 6, Imu (acc, gyro) 6 rows)");
     if constexpr (requires(Proc& p) { p.process(ctx, t, data...); }) {
       const motion::Status s = std::get<P>(processors_).process(ctx, t, data...);
       if (status == motion::Status::kOk) status = s;
@@ -377,6 +387,12 @@ class Problem {
     manager_.keyframeAdded(tree_);
     if constexpr (std::is_same_v<BackendSlot, NoBackend>) backend_.update(tree_);
     return tree_.frame(f) ? f : tree::Handle<FrameT>{};
+  }
+
+  // Every processor's hooks match their signatures (a near miss is a compile error, not silence).
+  template <std::size_t... P>
+  static constexpr bool hooksChecked(std::index_sequence<P...>) {
+    return (detail::CheckHooks<meta::At<P, Processors>, Context<P>>::value && ... && true);
   }
 
   template <std::size_t P>

@@ -8,7 +8,7 @@
 // that can no longer be joined (older than the newest keyframe by more than the tolerance) is
 // dropped and counted as late.
 // The plugin's Policy provides:
-//   using Measurement; using Factor;               // the datum; its factor (problem/factor.hpp)
+//   using Measurement; using Factor;               // the datum; its factor (factor/factor.hpp)
 //   static std::optional<Factor> factor(const Measurement&);   // nullopt: covariance not SPD
 //   static auto vector(const Measurement&); static auto covariance(const Measurement&);  // fixed-size Eigen: checked per datum without allocating
 //
@@ -20,11 +20,11 @@
 // Invariants: one capture, one feature and one factor per joined datum; nothing is joined twice.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
-#include <wolfpack/problem/factor.hpp>
-#include <wolfpack/problem/processors/motion_processor.hpp>
+#include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
 

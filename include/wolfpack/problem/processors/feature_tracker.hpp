@@ -47,11 +47,11 @@
 //  * Captures are refused whole when one feature is bad (the status of the first bad one).
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
-#include <wolfpack/problem/factor.hpp>
-#include <wolfpack/problem/processors/motion_processor.hpp>
+#include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
 
@@ -123,6 +123,15 @@ struct FeatureTrackerStats {
   std::size_t factors = 0;       // factors made (one per origin↔keyframe match)
 };
 
+/// FeatureTracker's parameters (one type for every policy, so that it has one JSON reader).
+struct FeatureTrackerParams {
+  double time_tolerance = 0.005;     // [s]
+  std::size_t min_tracks = 0;        // vote when fewer tracks survive into incoming (0: off; WOLF's min_features_for_keyframe)
+  double max_time_span = 0.0;        // [s] vote when origin is older (0: off)
+  std::size_t max_new_features = 0;  // tracks started per keyframe (0: every untracked feature)
+  tree::Loss loss{};
+};
+
 template <meta::FixedString Name, class Policy>
 class FeatureTracker {
  public:
@@ -136,13 +145,7 @@ class FeatureTracker {
   static_assert(kFactorFrames<Factor> == 2,
                 "wolfpack::FeatureTracker<Name, Policy>: Policy::Factor must link two frames (FrameBlock<K, 0> and FrameBlock<K, 1>)");
 
-  struct Params {
-    double time_tolerance = 0.005;     // [s]
-    std::size_t min_tracks = 0;        // vote when fewer tracks survive into incoming (0: off; WOLF's min_features_for_keyframe)
-    double max_time_span = 0.0;        // [s] vote when origin is older (0: off)
-    std::size_t max_new_features = 0;  // tracks started per keyframe (0: every untracked feature)
-    tree::Loss loss{};
-  };
+  using Params = FeatureTrackerParams;
 
   FeatureTracker() : FeatureTracker(Params{}) {}
   explicit FeatureTracker(const Params& p) : params_(p) {}

@@ -25,26 +25,52 @@
 //  * Captures waiting for a keyframe are kept (up to 16); older ones are dropped and counted late.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
-#include <wolfpack/problem/factor.hpp>
-#include <wolfpack/problem/processors/motion_processor.hpp>
+#include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
 
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <concepts>
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
 
 namespace wolfpack {
 
+/// What LandmarkTracker needs of its Policy (the list at the top of this file, checked).
+template <class P>
+concept LandmarkTrackerPolicy =
+    requires {
+      typename P::Observation;
+      typename P::Landmark;
+      typename P::Factor;
+    } && requires(const typename P::Observation& o, const typename P::Landmark& l) {
+      { P::id(o) } -> std::convertible_to<int>;
+      { P::id(l) } -> std::convertible_to<int>;
+      { P::makeLandmark(o) } -> std::convertible_to<typename P::Landmark>;
+      { P::factor(o) } -> std::convertible_to<std::optional<typename P::Factor>>;
+      { P::vector(o).allFinite() } -> std::convertible_to<bool>;
+      { P::covariance(o).allFinite() } -> std::convertible_to<bool>;
+    };
+
 template <meta::FixedString Name, class Policy>
 class LandmarkTracker {
+  static_assert(LandmarkTrackerPolicy<Policy>,
+                "wolfpack::LandmarkTracker<Name, Policy>: Policy must provide `using Observation; using Landmark; "
+                "using Factor;`, `static int id(const Observation&)`, `static int id(const Landmark&)`, `static "
+                "Landmark makeLandmark(const Observation&)`, `static std::optional<Factor> factor(const Observation&)`, "
+                "`static auto vector(const Observation&)` and `static auto covariance(const Observation&)` (fixed-size "
+                "Eigen), and `template <class F, class S, class L> static void initialize(const F&, const S&, const "
+                "Observation&, L&)`");
+
  public:
   static constexpr meta::FixedString kName = Name;
   using Observation = typename Policy::Observation;

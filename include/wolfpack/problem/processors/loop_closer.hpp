@@ -38,11 +38,11 @@
 //  * Data waiting for a keyframe are kept (up to kPending); older ones are dropped and counted late.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
-#include <wolfpack/problem/factor.hpp>
-#include <wolfpack/problem/processors/motion_processor.hpp>
+#include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/state_key.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
@@ -65,6 +65,15 @@ struct LoopClosureStats {
   std::size_t rejected_by_geometry = 0;  // best candidates that Policy::confirm refused
 };
 
+/// LoopCloser's parameters (one type for every policy, so that it has one JSON reader).
+struct LoopCloserParams {
+  double time_tolerance = 0.005;        // [s]
+  std::size_t min_keyframes_apart = 5;  // skip the most recent keyframes (K itself always)
+  double min_similarity = 0.5;          // Policy::similarity at or above it: a candidate
+  double max_distance = 0.0;            // [m] spatial gate on the current estimates (0: off)
+  tree::Loss loss{};
+};
+
 template <meta::FixedString Name, class Policy, std::size_t kPending = 16>
 class LoopCloser {
  public:
@@ -78,13 +87,7 @@ class LoopCloser {
   static_assert(kFactorFrames<Factor> == 2,
                 "wolfpack::LoopCloser<Name, Policy>: Policy::Factor must link two frames (FrameBlock<K, 0> and FrameBlock<K, 1>)");
 
-  struct Params {
-    double time_tolerance = 0.005;        // [s]
-    std::size_t min_keyframes_apart = 5;  // skip the most recent keyframes (K itself always)
-    double min_similarity = 0.5;          // Policy::similarity at or above it: a candidate
-    double max_distance = 0.0;            // [m] spatial gate on the current estimates (0: off)
-    tree::Loss loss{};
-  };
+  using Params = LoopCloserParams;
 
   LoopCloser() : LoopCloser(Params{}) {}
   explicit LoopCloser(const Params& p) : params_(p) {}

@@ -34,12 +34,13 @@
 //  * The buffer has a fixed Capacity: the processor votes for a keyframe before it is full.
 #pragma once
 
+#include <wolfpack/factor/motion_factor_blocks.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
 #include <wolfpack/motion/status.hpp>
-#include <wolfpack/problem/motion_factor_blocks.hpp>
+#include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
 
@@ -50,27 +51,6 @@
 #include <cstddef>
 
 namespace wolfpack {
-
-/// When a processor votes for a keyframe (each criterion off at 0).
-struct KeyframeVote {
-  bool enabled = true;
-  double max_time_span = 1.0;         // [s] buffer duration
-  std::size_t max_buffer_length = 0;  // samples
-  double max_distance = 0.0;          // [m] translation of the delta
-  double max_angle = 0.0;             // [rad] rotation of the delta
-};
-
-/// What a processor counts (reported by examples and tests).
-struct ProcessorStats {
-  std::size_t processed = 0;          // data accepted
-  std::size_t refused = 0;            // data refused (status != kOk)
-  std::size_t keyframes_voted = 0;    // keyframes this processor asked for
-  std::size_t keyframes_joined = 0;   // others' keyframes this processor joined
-  std::size_t splits = 0;             // buffers split at another processor's keyframe
-  std::size_t late = 0;               // data or keyframes too old to be joined
-  std::size_t invalid_factors = 0;    // factors not made (e.g. singular covariance)
-  std::size_t restarts = 0;           // motion chains restarted after a gap longer than max_gap
-};
 
 template <meta::FixedString Name, template <class> class ModelT, std::size_t Capacity = 1024>
 class MotionProcessor {
