@@ -41,6 +41,9 @@
 //                                 "R_b_s": [[3], [3], [3]]}
 //     AbsoluteProcessor  {"time_tolerance", "vote": <vote>, "loss": <loss>}
 //     LandmarkTracker    {"time_tolerance", "min_tracked", "max_time_span", "loss": <loss>}
+//     FeatureTracker     {"time_tolerance", "min_tracks", "max_time_span", "max_new_features", "loss": <loss>}
+//     LoopCloser         {"time_tolerance", "min_keyframes_apart", "min_similarity", "max_distance",
+//                         "loss": <loss>}
 //   <manager> SlidingWindow  {"window", "oldest": "fix" | "prior", "prior_sigma", "remove_orphan_landmarks"}
 //             DualRateWindow the same and {"recent", "rate"}
 //   <backend> CeresBackend   its own reader, solver/ceres/backend_params_json.hpp (keys listed there)
@@ -81,7 +84,9 @@
 #include <wolfpack/problem/problem.hpp>
 #include <wolfpack/problem/problem_params.hpp>
 #include <wolfpack/problem/processors/absolute_processor.hpp>
+#include <wolfpack/problem/processors/feature_tracker.hpp>
 #include <wolfpack/problem/processors/landmark_tracker.hpp>
+#include <wolfpack/problem/processors/loop_closer.hpp>
 #include <wolfpack/problem/processors/motion_processor.hpp>
 #include <wolfpack/problem/tree_manager.hpp>
 #include <wolfpack/state/state_key.hpp>
@@ -424,6 +429,21 @@ template <detail::json::TrackerParamsShape P>
 void readParams(params::Reader& r, P& p) {
   p.min_tracked = r.optional("min_tracked", p.min_tracked);
   p.max_time_span = r.optional("max_time_span", p.max_time_span, params::nonNegative());
+  detail::json::readTimingAndLoss(r, p);
+}
+
+/// FeatureTracker<…>::Params.
+inline void readParams(params::Reader& r, FeatureTrackerParams& p) {
+  p.min_tracks = r.optional("min_tracks", p.min_tracks);
+  p.max_time_span = r.optional("max_time_span", p.max_time_span, params::nonNegative());
+  p.max_new_features = r.optional("max_new_features", p.max_new_features);
+  detail::json::readTimingAndLoss(r, p);
+}
+/// LoopCloser<…>::Params.
+inline void readParams(params::Reader& r, LoopCloserParams& p) {
+  p.min_keyframes_apart = r.optional("min_keyframes_apart", p.min_keyframes_apart);
+  p.min_similarity = r.optional("min_similarity", p.min_similarity);
+  p.max_distance = r.optional("max_distance", p.max_distance, params::nonNegative());
   detail::json::readTimingAndLoss(r, p);
 }
 

@@ -7,7 +7,9 @@
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/plugins/point_features/point_feature_tracker.hpp>
 #include <wolfpack/problem/problem.hpp>
+#include <wolfpack/problem/problem_json.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
+#include <wolfpack/solver/ceres/backend_params_json.hpp>
 
 #include <Eigen/Core>
 
@@ -41,7 +43,7 @@ std::vector<PointObservation2d> observe(double t) {
   return out;
 }
 
-Estimator::Params params() {
+Estimator::Params handParams() {
   Estimator::Params p;
   p.first_frame.mode = PriorMode::kFactor;
   p.first_frame.blocks[0].value = Eigen::Vector2d::Zero();
@@ -112,7 +114,7 @@ TEST_CASE("feature_tracker: keyframes when tracks drop below min_tracks, one fac
   // 6.2, 7.7, 9.2 for a 10 s run, 10 factors each.
   for (bool keep_odometry : {true, false}) {
     INFO((keep_odometry ? "with" : "without") << " the odometry factors");
-    Estimator est(params());
+    Estimator est(handParams());
     drive(est, 10.0);
     REQUIRE(est.tree().check().ok());
     const std::vector<double> kf = keyframeStamps(est);
@@ -170,7 +172,7 @@ TEST_CASE("feature_tracker: joins the keyframes another processor makes, before 
   // at n s is last (keyframeCreated closes last); odometry first: the capture finds the keyframe (joins incoming).
   for (bool points_first : {false, true}) {
     INFO("points first: " << points_first);
-    auto p = params();
+    auto p = handParams();
     std::get<0>(p.processors).vote.enabled = true;
     std::get<0>(p.processors).vote.max_time_span = 0.999;
     std::get<1>(p.processors).min_tracks = 0;
@@ -188,7 +190,7 @@ TEST_CASE("feature_tracker: joins the keyframes another processor makes, before 
 }
 
 TEST_CASE("feature_tracker: bad features are refused with their status and change nothing") {
-  Estimator est(params());
+  Estimator est(handParams());
   est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
   std::vector<PointObservation2d> bad{{1, Eigen::Vector2d(std::nan(""), 0.0), Eigen::Matrix2d::Identity()}};
   CHECK(est.process<"points">(at(0.0), std::span<const PointObservation2d>(bad)) == motion::Status::kNonFinite);
@@ -208,7 +210,7 @@ TEST_CASE("feature_tracker: the time-span vote and max_new_features") {
   // fewer than 12 new features, so every visible point is tracked: from x_K the values in
   // (x_K, x_K + 4] that exceed x_K + 0.9 — 1.8: 2.25 … 4.75 (12 factors), 2.7: 2.75 … 5.75 (14),
   // 3.6: 3.75 … 6.25 (12), 4.5: 4.75 … 7.25 (12).
-  auto p = params();
+  auto p = handParams();
   std::get<1>(p.processors).min_tracks = 0;
   std::get<1>(p.processors).max_time_span = 0.95;
   std::get<1>(p.processors).max_new_features = 12;
@@ -222,4 +224,46 @@ TEST_CASE("feature_tracker: the time-span vote and max_new_features") {
   CHECK(est.processorOf<"points">().stats().keyframes_voted == 5);
   const SolveReport r = est.solve();
   CHECK(r.final_cost < 1e-12);
+}
+
+// A Problem with a FeatureTracker reads its parameters from JSON (it did not compile: no reader).
+TEST_CASE("feature_tracker: its parameters are read from JSON, and a misspelled key is named") {
+  const char* text = R"({
+    "first_frame": {"mode": "factor", "state": {"P": {"value": [0, 0], "sigma": [0.001, 0.001]},
+                                                "O": {"value": [0], "sigma": [0.001]}}},
+    "sensors": {
+      "odom": {"processors": {"odom2d": {"vote": {"enabled": false}, "time_tolerance": 0.05}}},
+      "points": {"processors": {"point_feature_tracker": {"time_tolerance": 0.05, "min_tracks": 10,
+                                                          "max_time_span": 2.5, "max_new_features": 40,
+                                                          "loss": {"type": "huber", "scale": 1.5}}}}
+    },
+    "solver": {"max_iterations": 100}
+  })";
+  params::Reader root(params::parse(text));
+  const Estimator::Params p = readProblemParams<Estimator>(root);
+  root.finish();
+  const auto& tracker = std::get<1>(p.processors);
+  CHECK(tracker.time_tolerance == 0.05);
+  CHECK(tracker.min_tracks == 10);
+  CHECK(tracker.max_time_span == 2.5);
+  CHECK(tracker.max_new_features == 40);
+  CHECK(tracker.loss.kind == tree::Loss::Kind::kHuber);
+  CHECK(tracker.loss.scale == 1.5);
+  // The JSON run is the hand-written one: same keyframes.
+  Estimator a(p), b(handParams());
+  drive(a, 3.0);
+  drive(b, 3.0);
+  CHECK(keyframeStamps(a) == keyframeStamps(b));
+
+  nlohmann::json doc = params::parse(text);
+  doc["sensors"]["points"]["processors"]["point_feature_tracker"]["min_track"] = 3;
+  params::Reader bad(doc);
+  static_cast<void>(readProblemParams<Estimator>(bad));
+  try {
+    bad.finish();
+    FAIL("a misspelled key was accepted");
+  } catch (const params::Error& e) {
+    CHECK(std::string(e.what()) == "[wolfpack.param.unknown_key] /sensors/points/processors/point_feature_tracker/min_track: "
+                                   "unknown key, did you mean \"min_tracks\"?");
+  }
 }

@@ -4,7 +4,9 @@
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/plugins/relative_pose/place_loop_closer.hpp>
 #include <wolfpack/problem/problem.hpp>
+#include <wolfpack/problem/problem_json.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
+#include <wolfpack/solver/ceres/backend_params_json.hpp>
 
 #include <Eigen/Core>
 
@@ -12,6 +14,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <vector>
 
 using namespace wolfpack;
@@ -50,7 +53,7 @@ std::optional<PlaceObservation> observePlace(double t) {
   return o;
 }
 
-Estimator::Params params() {
+Estimator::Params handParams() {
   Estimator::Params p;
   p.first_frame.mode = PriorMode::kFactor;
   p.first_frame.blocks[0].value = Eigen::Vector2d::Zero();
@@ -107,12 +110,12 @@ double endError(Estimator& est, double t_end) {
 TEST_CASE("loop_closure: a loop with biased odometry is closed at the revisit and the end error drops") {
   constexpr double kEnd = 51.0;
   // Without the place sensor: odometry only.
-  Estimator open(params());
+  Estimator open(handParams());
   drive(open, kEnd, false);
   REQUIRE(open.solve().solved);
   const double open_error = endError(open, kEnd);
 
-  Estimator est(params());
+  Estimator est(handParams());
   const Run run = drive(est, kEnd, true);
   // The sensor sees the start at t = 0, 1 (the first lap) and 49, 50, 51 (the revisit: chords 0.50,
   // 0.00, 0.50 m; 2 s away the chord is 1.0 m > kRadius).
@@ -165,7 +168,7 @@ TEST_CASE("loop_closure: a loop with biased odometry is closed at the revisit an
 TEST_CASE("loop_closure: a report longer than the sensor's reach is rejected by geometry; the spatial gate") {
   // Rejected: at t = 10 the sensor claims place 0 with a relative pose 6 m long (> kMaxRange = 5 m).
   {
-    Estimator est(params());
+    Estimator est(handParams());
     est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
     REQUIRE(est.process<"place">(at(0.0), *observePlace(0.0)) == motion::Status::kOk);
     for (int k = 1; k <= 100; ++k) est.process<"odom">(at(0.1 * k), increment(0.1 * (k - 1), 0.1 * k));
@@ -191,7 +194,7 @@ TEST_CASE("loop_closure: a report longer than the sensor's reach is rejected by 
   // the largest lets both revisits close.
   double d_min = 1e9, d_max = 0;
   {
-    Estimator dr(params());
+    Estimator dr(handParams());
     drive(dr, 50.0, false);
     for (double tj : {49.0, 50.0})
       for (double ti : {0.0, 1.0}) {
@@ -206,7 +209,7 @@ TEST_CASE("loop_closure: a report longer than the sensor's reach is rejected by 
   INFO("revisit-to-candidate distances of the estimates: " << d_min << " … " << d_max << " m");
   REQUIRE(d_min > 0.05);  // the drift makes them differ from the true chords
   for (double gate : {0.5 * d_min, 2.0 * d_max}) {
-    auto p = params();
+    auto p = handParams();
     std::get<1>(p.processors).max_distance = gate;
     Estimator est(p);
     drive(est, 50.0, true);
@@ -218,7 +221,7 @@ TEST_CASE("loop_closure: a report longer than the sensor's reach is rejected by 
 }
 
 TEST_CASE("loop_closure: a place datum waits for a keyframe made later within tolerance") {
-  Estimator est(params());
+  Estimator est(handParams());
   est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
   for (int k = 1; k <= 5; ++k) est.process<"odom">(at(0.1 * k), increment(0.1 * (k - 1), 0.1 * k));
   // At 0.98 s no keyframe exists yet (the odometry makes one at 1.0 s, within 0.05 s): it waits.
@@ -230,4 +233,40 @@ TEST_CASE("loop_closure: a place datum waits for a keyframe made later within to
   CHECK(est.processorOf<"place">().stats().keyframes_joined == 1);
   CHECK(est.processorOf<"place">().databaseSize() == 1);
   REQUIRE(est.tree().check().ok());
+}
+
+// A Problem with a LoopCloser reads its parameters from JSON (it did not compile: no reader).
+TEST_CASE("loop_closure: its parameters are read from JSON, and a value out of range is named") {
+  const char* text = R"({
+    "first_frame": {"mode": "factor", "state": {"P": {"value": [0, 0], "sigma": [0.001, 0.001]},
+                                                "O": {"value": [0], "sigma": [0.001]}}},
+    "sensors": {
+      "odom": {"processors": {"odom2d": {"vote": {"max_time_span": 0.999}, "time_tolerance": 0.05}}},
+      "place": {"processors": {"place_loop_closer": {"time_tolerance": 0.05, "min_keyframes_apart": 5,
+                                                     "min_similarity": 0.75, "max_distance": 3.0,
+                                                     "loss": {"type": "cauchy", "scale": 0.5}}}}
+    },
+    "solver": {"max_iterations": 100}
+  })";
+  params::Reader root(params::parse(text));
+  const Estimator::Params p = readProblemParams<Estimator>(root);
+  root.finish();
+  const auto& closer = std::get<1>(p.processors);
+  CHECK(closer.time_tolerance == 0.05);
+  CHECK(closer.min_keyframes_apart == 5);
+  CHECK(closer.min_similarity == 0.75);
+  CHECK(closer.max_distance == 3.0);
+  CHECK(closer.loss.kind == tree::Loss::Kind::kCauchy);
+  CHECK(closer.loss.scale == 0.5);
+
+  nlohmann::json doc = params::parse(text);
+  doc["sensors"]["place"]["processors"]["place_loop_closer"]["max_distance"] = -0.5;
+  params::Reader bad(doc);
+  try {
+    static_cast<void>(readProblemParams<Estimator>(bad));
+    FAIL("a negative max_distance was accepted");
+  } catch (const params::Error& e) {
+    CHECK(std::string(e.what()) == "[wolfpack.param.range] /sensors/place/processors/place_loop_closer/max_distance: "
+                                   "must be >= 0, got -0.5");
+  }
 }
