@@ -249,8 +249,13 @@ TEST_CASE("feature_tracker: its parameters are read from JSON, and a misspelled 
   CHECK(tracker.max_new_features == 40);
   CHECK(tracker.loss.kind == tree::Loss::Kind::kHuber);
   CHECK(tracker.loss.scale == 1.5);
-  // The JSON run is the hand-written one: same keyframes.
-  Estimator a(p), b(handParams());
+  // The JSON run and the hand-filled parameters with the same values make the same keyframes.
+  Estimator::Params h = handParams();
+  auto& tracker_h = std::get<1>(h.processors);
+  tracker_h.max_time_span = 2.5;
+  tracker_h.max_new_features = 40;
+  tracker_h.loss = {tree::Loss::Kind::kHuber, 1.5};
+  Estimator a(p), b(h);
   drive(a, 3.0);
   drive(b, 3.0);
   CHECK(keyframeStamps(a) == keyframeStamps(b));

@@ -35,7 +35,7 @@ template <class E, std::size_t N>
 constexpr std::string_view nameIn(const std::array<std::pair<std::string_view, E>, N>& names, E e) {
   for (const auto& [name, value] : names)
     if (value == e) return name;
-  return "?";  // not reached: every enumerator is listed (the tests check it)
+  return "?";  // an enumerator missing from its table: add it there (the JSON reader uses the same table)
 }
 }  // namespace detail
 

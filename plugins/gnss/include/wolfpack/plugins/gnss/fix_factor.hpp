@@ -19,7 +19,7 @@
 //
 // Invariants
 //  * sqrt_info is LOWER triangular: W = L⁻¹ with Σ = L Lᵀ (Cholesky), as the motion factors'
-//    (motion/detail/fixed_size.hpp); any W with WᵀW = Σ⁻¹ gives the same cost, so a user may set
+//    (sqrtInformation, factor/factor.hpp); any W with WᵀW = Σ⁻¹ gives the same cost, so a user may set
 //    an upper-triangular or full one directly.
 //  * residual() is generic on the scalar (double, ceres::Jet); operator() evaluates the same
 //    arithmetic (bit for bit, with or without Jacobians), adds the analytic Jacobians and returns
@@ -42,7 +42,6 @@
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/lie/so3.hpp>
 #include <wolfpack/meta/fixed_string.hpp>
-#include <wolfpack/motion/detail/fixed_size.hpp>
 #include <wolfpack/state/space.hpp>
 #include <wolfpack/state/state_key.hpp>
 
