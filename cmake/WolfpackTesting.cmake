@@ -37,10 +37,27 @@ function(_wolfpack_links_ceres out_var)
   set(${out_var} FALSE PARENT_SCOPE)
 endfunction()
 
+# The tests' optimization in the optimized configurations (Release, RelWithDebInfo, MinSizeRel).
+# Compile time is most of a test's cost: tests/lie/laws_test.cpp takes 102 s of CPU at -O3
+# (CMake's Release), 94 s at -O2 and 73 s at -O1; the code paths under test are the same at every
+# level. Libraries, examples and benchmarks keep the build type's flags; the sanitizer builds set
+# theirs with CMAKE_CXX_FLAGS_DEBUG (.ci/run). Empty: the build type's flags for the tests too.
+set(WOLFPACK_TEST_OPTIMIZATION "-O1" CACHE STRING "Optimization of the test TUs in optimized builds (empty: the build type's)")
+
+# wolfpack_test_flags(<target>): what every test TU is compiled with (also the precompiled headers',
+# which must match).
+function(wolfpack_test_flags target)
+  if(WOLFPACK_TEST_OPTIMIZATION)
+    target_compile_options(${target} PRIVATE
+                           "$<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:${WOLFPACK_TEST_OPTIMIZATION}>")
+  endif()
+  wolfpack_warnings(${target})
+endfunction()
+
 function(wolfpack_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE wolfpack::wolfpack Catch2::Catch2WithMain ${ARG_LIBS})
+  target_link_libraries(${name} PRIVATE wolfpack::wolfpack wolfpack_test_support Catch2::Catch2WithMain ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")
   _wolfpack_links_ceres(_ceres ${ARG_LIBS})
@@ -49,6 +66,6 @@ function(wolfpack_add_test name)
   else()
     target_precompile_headers(${name} REUSE_FROM wolfpack_test_pch)
   endif()
-  wolfpack_warnings(${name})
+  wolfpack_test_flags(${name})
   catch_discover_tests(${name} PROPERTIES SKIP_RETURN_CODE 4 ENVIRONMENT "WOLFPACK_DATA_DIR=${WOLFPACK_DATA_DIR}")
 endfunction()

@@ -23,17 +23,26 @@ include(${PROJECT_SOURCE_DIR}/cmake/WolfpackTesting.cmake)
 # (system headers: no warning) — a failing CHECK aborted the executable, a passing one was not
 # counted. Included after Ceres, catch.hpp's #define wins, and glog's include guard keeps any later
 # <ceres/...> or <glog/logging.h> from defining CHECK again. CHECK is the only macro the two share.
+# The test helpers' non-template parts (Catch2's Eigen printer, the Jacobian report), compiled once;
+# support/eigen_string.hpp is in both precompiled headers, so every test prints Eigen values through it.
+add_library(wolfpack_test_support STATIC support/test_support.cpp)
+target_link_libraries(wolfpack_test_support PUBLIC wolfpack::wolfpack Catch2::Catch2)
+target_include_directories(wolfpack_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+wolfpack_test_flags(wolfpack_test_support)
+
 add_library(wolfpack_test_pch OBJECT pch_anchor.cpp)
 target_link_libraries(wolfpack_test_pch PRIVATE wolfpack::wolfpack Catch2::Catch2)
-target_precompile_headers(wolfpack_test_pch PRIVATE <Eigen/Core> <Eigen/Geometry> <catch2/catch.hpp>)
-wolfpack_warnings(wolfpack_test_pch)
+target_precompile_headers(wolfpack_test_pch PRIVATE <Eigen/Core> <Eigen/Geometry> <catch2/catch.hpp>
+                                                   "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp")
+wolfpack_test_flags(wolfpack_test_pch)
 if(TARGET wolfpack::ceres)
   # Linked like its users, so the definitions Ceres brings (GLOG_*) match and the .gch stays valid.
   add_library(wolfpack_test_pch_ceres OBJECT pch_anchor.cpp)
   target_link_libraries(wolfpack_test_pch_ceres PRIVATE wolfpack::ceres Catch2::Catch2)
   target_precompile_headers(wolfpack_test_pch_ceres PRIVATE <Eigen/Core> <Eigen/Geometry> <ceres/ceres.h>
-                                                            <catch2/catch.hpp>)
-  wolfpack_warnings(wolfpack_test_pch_ceres)
+                                                            <catch2/catch.hpp>
+                                                            "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp")
+  wolfpack_test_flags(wolfpack_test_pch_ceres)
 endif()
 
 foreach(area meta lie state params motion io tree problem solver)

@@ -179,30 +179,20 @@ struct JacobianComparison {
   std::string report;    ///< both matrices and their difference
 };
 
+namespace detail {
+/// The comparison and its report on dense matrices (support/test_support.cpp: compiled once).
+JacobianComparison compareJacobiansDense(const Eigen::MatrixXd& analytic, const Eigen::MatrixXd& reference,
+                                         double tol, const char* reference_name);
+}  // namespace detail
+
 template <class JA, class JR>
 JacobianComparison compareJacobians(const Eigen::MatrixBase<JA>& analytic, const Eigen::MatrixBase<JR>& reference,
                                     double tol, const char* reference_name = "numeric") {
   static_assert(JA::RowsAtCompileTime == JR::RowsAtCompileTime && JA::ColsAtCompileTime == JR::ColsAtCompileTime,
                 "wolfpack::test::compareJacobians(analytic, reference): the analytic Jacobian has the wrong size "
                 "for this function and input (rows = output tangent size, cols = input tangent size)");
-  const Eigen::MatrixXd a = analytic.template cast<double>();
-  const Eigen::MatrixXd r = reference.template cast<double>();
-  JacobianComparison c;
-  c.max_error = a.size() ? (a - r).cwiseAbs().maxCoeff() : 0.0;
-  c.bound = tol * std::max(1.0, r.size() ? r.cwiseAbs().maxCoeff() : 0.0);
-  c.ok = c.max_error <= c.bound;  // false for NaN
-  const Eigen::IOFormat fmt(Eigen::StreamPrecision, 0, "  ", "\n", "    [", "]");
-  std::ostringstream os;
-  os.precision(10);
-  os << "max |analytic - " << reference_name << "| = " << c.max_error << " (bound " << c.bound << ")\n"
-     << "analytic:\n"
-     << a.format(fmt) << "\n"
-     << reference_name << ":\n"
-     << r.format(fmt) << "\n"
-     << "analytic - " << reference_name << ":\n"
-     << (a - r).format(fmt);
-  c.report = os.str();
-  return c;
+  return detail::compareJacobiansDense(analytic.template cast<double>(), reference.template cast<double>(), tol,
+                                       reference_name);
 }
 
 namespace detail {

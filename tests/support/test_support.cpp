@@ -1,0 +1,45 @@
+// tests/support/test_support.cpp — the non-template parts of the test helpers, compiled once
+// (library wolfpack_test_support, linked by every test executable).
+#include "support/eigen_string.hpp"
+#include "support/jacobian_check.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace wolfpack::test {
+
+std::string formatMatrix(const Eigen::MatrixXd& m) {
+  // One line, as Catch2 puts both sides of a comparison on it: a column vector as (a, b, c)^T,
+  // anything else row by row, MATLAB-style [a, b; c, d].
+  const bool column = m.cols() == 1 && m.rows() > 1;
+  const Eigen::MatrixXd shown = column ? Eigen::MatrixXd(m.transpose()) : m;
+  const Eigen::IOFormat fmt(Eigen::FullPrecision, Eigen::DontAlignCols, ", ", "; ", "", "", column ? "(" : "[",
+                            column ? ")^T" : "]");
+  std::ostringstream os;
+  os << shown.format(fmt);
+  return os.str();
+}
+
+namespace detail {
+JacobianComparison compareJacobiansDense(const Eigen::MatrixXd& a, const Eigen::MatrixXd& r, double tol,
+                                         const char* reference_name) {
+  JacobianComparison c;
+  c.max_error = a.size() ? (a - r).cwiseAbs().maxCoeff() : 0.0;
+  c.bound = tol * std::max(1.0, r.size() ? r.cwiseAbs().maxCoeff() : 0.0);
+  c.ok = c.max_error <= c.bound;  // false for NaN
+  const Eigen::IOFormat fmt(Eigen::StreamPrecision, 0, "  ", "\n", "    [", "]");
+  std::ostringstream os;
+  os.precision(10);
+  os << "max |analytic - " << reference_name << "| = " << c.max_error << " (bound " << c.bound << ")\n"
+     << "analytic:\n"
+     << a.format(fmt) << "\n"
+     << reference_name << ":\n"
+     << r.format(fmt) << "\n"
+     << "analytic - " << reference_name << ":\n"
+     << (a - r).format(fmt);
+  c.report = os.str();
+  return c;
+}
+}  // namespace detail
+
+}  // namespace wolfpack::test
