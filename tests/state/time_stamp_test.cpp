@@ -94,6 +94,41 @@ TEST_CASE("Duration: arithmetic, negative durations and comparisons", "[state][t
   CHECK(d.ns() == -2'000'000'000);
 }
 
+// Stamps near ±9.2e18 ns and tolerances of ~1e10 s overflowed int64 in the tree's t ± tolerance
+// (undefined behaviour, found under UBSan): every operation now saturates at the range's ends.
+TEST_CASE("TimeStamp and Duration: arithmetic saturates at the int64 range instead of overflowing", "[state][time]") {
+  constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+  constexpr std::int64_t kMin = std::numeric_limits<std::int64_t>::min();
+  const TimeStamp late = TimeStamp::fromNanoseconds(kMax - 10), early = TimeStamp::fromNanoseconds(kMin + 10);
+  const Duration tolerance = Duration::fromSeconds(7.8e9);  // 7.8e18 ns: fits, but t + it does not
+  CHECK((late + tolerance).ns() == kMax);
+  CHECK((tolerance + late).ns() == kMax);
+  CHECK((early - tolerance).ns() == kMin);
+  CHECK((early + (-tolerance)).ns() == kMin);
+  CHECK((late - early).ns() == kMax);
+  CHECK((early - late).ns() == kMin);
+  CHECK((late + Duration::fromNanoseconds(10)).ns() == kMax);  // exactly fits
+  CHECK((late + Duration::fromNanoseconds(-10)).ns() == kMax - 20);  // unsaturated where it fits
+  CHECK((tolerance * 2).ns() == kMax);
+  CHECK((tolerance * -2).ns() == kMin);
+  CHECK((-2 * tolerance).ns() == kMin);
+  CHECK(Duration::fromMilliseconds(kMax / 1000).ns() == kMax);
+  CHECK(Duration::fromMicroseconds(kMin / 10).ns() == kMin);
+  CHECK((-Duration::fromNanoseconds(kMin)).ns() == kMax);
+  CHECK(abs(Duration::fromNanoseconds(kMin)).ns() == kMax);
+  CHECK((Duration::fromNanoseconds(kMin) / -1).ns() == kMax);
+  CHECK((Duration::fromNanoseconds(5) / 0).ns() == kMax);
+  CHECK((Duration::fromNanoseconds(-5) / 0).ns() == kMin);
+  CHECK((Duration() / 0).ns() == 0);
+  Duration d = Duration::fromNanoseconds(kMax);
+  d += Duration::fromNanoseconds(1);
+  CHECK(d.ns() == kMax);
+  d = Duration::fromNanoseconds(kMin);
+  d -= Duration::fromNanoseconds(1);
+  CHECK(d.ns() == kMin);
+  static_assert((TimeStamp::fromNanoseconds(kMax) + Duration::fromNanoseconds(1)).ns() == kMax);  // constexpr too
+}
+
 TEST_CASE("TimeStamp: printing is seconds with 9 decimals, from the integer", "[state][time]") {
   CHECK(printed(TimeStamp::fromSeconds(1.5)) == "1.500000000");
   CHECK(printed(TimeStamp()) == "0.000000000");

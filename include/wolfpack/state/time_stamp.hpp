@@ -34,7 +34,9 @@
 //     through `tryFromSeconds`, which returns std::nullopt instead; `fromSeconds` saturates (NaN → 0).
 //   * A double holds ~16 significant digits: a Unix-time stamp in seconds is only good to ~0.2 µs.
 //     Keep sensor times in integer ns from the driver when you have them (`fromNanoseconds`).
-//   * Arithmetic does not check for int64 overflow (±292 years).
+//   * Arithmetic saturates at the int64 range (±292 years) instead of overflowing (which is
+//     undefined behaviour): a stamp plus a tolerance of 1e10 s is the end of time, not a wrapped
+//     past. Division by zero gives the saturated value of the dividend's sign (0 for 0).
 //   * There is no "invalid" stamp; the default is 0 ns.
 #pragma once
 
@@ -65,10 +67,32 @@ constexpr double nsToSeconds(std::int64_t ns) noexcept {
 constexpr bool representableSeconds(double s) noexcept {
   return s == s && s < kMaxSeconds && s > -kMaxSeconds;  // s == s: not NaN (constexpr-friendly)
 }
+// int64 arithmetic that clamps to [min, max] where the exact result would not fit.
+inline constexpr std::int64_t kMaxNs = std::numeric_limits<std::int64_t>::max();
+inline constexpr std::int64_t kMinNs = std::numeric_limits<std::int64_t>::min();
+constexpr std::int64_t saturatingAdd(std::int64_t a, std::int64_t b) noexcept {
+  std::int64_t r = 0;
+  return __builtin_add_overflow(a, b, &r) ? (b > 0 ? kMaxNs : kMinNs) : r;
+}
+constexpr std::int64_t saturatingSub(std::int64_t a, std::int64_t b) noexcept {
+  std::int64_t r = 0;
+  return __builtin_sub_overflow(a, b, &r) ? (b < 0 ? kMaxNs : kMinNs) : r;
+}
+constexpr std::int64_t saturatingMul(std::int64_t a, std::int64_t k) noexcept {
+  std::int64_t r = 0;
+  return __builtin_mul_overflow(a, k, &r) ? ((a < 0) != (k < 0) ? kMinNs : kMaxNs) : r;
+}
+constexpr std::int64_t saturatingDiv(std::int64_t a, std::int64_t k) noexcept {
+  if (k == 0) return a > 0 ? kMaxNs : a < 0 ? kMinNs : 0;
+  if (a == kMinNs && k == -1) return kMaxNs;
+  return a / k;
+}
+constexpr std::int64_t saturatingNeg(std::int64_t a) noexcept { return a == kMinNs ? kMaxNs : -a; }
+
 constexpr std::int64_t saturatingSecondsToNs(double s) noexcept {
   if (s != s) return 0;
-  if (s >= kMaxSeconds) return std::numeric_limits<std::int64_t>::max();
-  if (s <= -kMaxSeconds) return std::numeric_limits<std::int64_t>::min();
+  if (s >= kMaxSeconds) return kMaxNs;
+  if (s <= -kMaxSeconds) return kMinNs;
   return secondsToNs(s);
 }
 }  // namespace detail
@@ -80,9 +104,11 @@ class Duration {
   constexpr Duration() noexcept = default;  // zero
 
   [[nodiscard]] static constexpr Duration fromNanoseconds(std::int64_t ns) noexcept { return Duration(ns); }
-  [[nodiscard]] static constexpr Duration fromMicroseconds(std::int64_t us) noexcept { return Duration(us * 1000); }
+  [[nodiscard]] static constexpr Duration fromMicroseconds(std::int64_t us) noexcept {
+    return Duration(detail::saturatingMul(us, 1000));
+  }
   [[nodiscard]] static constexpr Duration fromMilliseconds(std::int64_t ms) noexcept {
-    return Duration(ms * 1'000'000);
+    return Duration(detail::saturatingMul(ms, 1'000'000));
   }
   // Nearest nanosecond; saturates outside ±9.2e9 s, NaN gives 0 (see WARNING).
   [[nodiscard]] static constexpr Duration fromSeconds(double s) noexcept {
@@ -96,11 +122,11 @@ class Duration {
   [[nodiscard]] constexpr std::int64_t ns() const noexcept { return ns_; }
   [[nodiscard]] constexpr double seconds() const noexcept { return detail::nsToSeconds(ns_); }
 
-  constexpr Duration& operator+=(Duration d) noexcept { ns_ += d.ns_; return *this; }
-  constexpr Duration& operator-=(Duration d) noexcept { ns_ -= d.ns_; return *this; }
-  constexpr Duration& operator*=(std::int64_t k) noexcept { ns_ *= k; return *this; }
-  constexpr Duration& operator/=(std::int64_t k) noexcept { ns_ /= k; return *this; }  // truncates
-  [[nodiscard]] constexpr Duration operator-() const noexcept { return Duration(-ns_); }
+  constexpr Duration& operator+=(Duration d) noexcept { ns_ = detail::saturatingAdd(ns_, d.ns_); return *this; }
+  constexpr Duration& operator-=(Duration d) noexcept { ns_ = detail::saturatingSub(ns_, d.ns_); return *this; }
+  constexpr Duration& operator*=(std::int64_t k) noexcept { ns_ = detail::saturatingMul(ns_, k); return *this; }
+  constexpr Duration& operator/=(std::int64_t k) noexcept { ns_ = detail::saturatingDiv(ns_, k); return *this; }  // truncates
+  [[nodiscard]] constexpr Duration operator-() const noexcept { return Duration(detail::saturatingNeg(ns_)); }
   [[nodiscard]] friend constexpr Duration operator+(Duration a, Duration b) noexcept { return a += b; }
   [[nodiscard]] friend constexpr Duration operator-(Duration a, Duration b) noexcept { return a -= b; }
   [[nodiscard]] friend constexpr Duration operator*(Duration a, std::int64_t k) noexcept { return a *= k; }
@@ -135,13 +161,13 @@ class TimeStamp {
   [[nodiscard]] constexpr std::int64_t ns() const noexcept { return ns_; }
   [[nodiscard]] constexpr double seconds() const noexcept { return detail::nsToSeconds(ns_); }
 
-  constexpr TimeStamp& operator+=(Duration d) noexcept { ns_ += d.ns(); return *this; }
-  constexpr TimeStamp& operator-=(Duration d) noexcept { ns_ -= d.ns(); return *this; }
+  constexpr TimeStamp& operator+=(Duration d) noexcept { ns_ = detail::saturatingAdd(ns_, d.ns()); return *this; }
+  constexpr TimeStamp& operator-=(Duration d) noexcept { ns_ = detail::saturatingSub(ns_, d.ns()); return *this; }
   [[nodiscard]] friend constexpr TimeStamp operator+(TimeStamp t, Duration d) noexcept { return t += d; }
   [[nodiscard]] friend constexpr TimeStamp operator+(Duration d, TimeStamp t) noexcept { return t += d; }
   [[nodiscard]] friend constexpr TimeStamp operator-(TimeStamp t, Duration d) noexcept { return t -= d; }
   [[nodiscard]] friend constexpr Duration operator-(TimeStamp a, TimeStamp b) noexcept {
-    return Duration::fromNanoseconds(a.ns_ - b.ns_);
+    return Duration::fromNanoseconds(detail::saturatingSub(a.ns_, b.ns_));
   }
 
   friend constexpr bool operator==(TimeStamp, TimeStamp) noexcept = default;

@@ -212,10 +212,10 @@ class Tree {
     if (by_time_.empty()) return {};
     auto it = by_time_.lower_bound(t.ns());
     Handle<FrameT> best;
-    std::int64_t best_dt = tolerance.ns() + 1;
+    Duration best_dt = tolerance;  // Duration arithmetic saturates: no overflow at any stamp or tolerance
     auto consider = [&](auto i) {
-      const std::int64_t dt = i->first > t.ns() ? i->first - t.ns() : t.ns() - i->first;
-      if (dt < best_dt) best_dt = dt, best = i->second;
+      const Duration dt = abs(TimeStamp::fromNanoseconds(i->first) - t);
+      if (best ? dt < best_dt : dt <= best_dt) best_dt = dt, best = i->second;
     };
     if (it != by_time_.end()) consider(it);
     if (it != by_time_.begin()) consider(std::prev(it));
