@@ -142,3 +142,27 @@ TEST_CASE("params error: the root, long values, and the fields of Error", "[para
     CHECK(e.value() == "-1");
   }
 }
+
+// Inputs found by trying bad parameters (issue 14): each was a crash, a hang-like cost, or an
+// exception that is not params::Error.
+TEST_CASE("params error: hostile documents give the named error, cheaply", "[params][errors]") {
+  // A number beyond double's range was nlohmann's out_of_range (the fuzzer's 5-byte find).
+  CHECK(errorText([] { (void)params::parse("[1e400]"); }) ==
+        "[wolfpack.param.parse] <string>: invalid JSON: number overflow parsing '1e400'");
+  CHECK(errorText([] { (void)params::parse(R"({"acc_noise": -1e400})", "x.json"); }) ==
+        "[wolfpack.param.parse] x.json: invalid JSON: number overflow parsing '-1e400'");
+
+  // A value nested 100000 deep where a number belongs: printing it in the message recursed through
+  // all of it (stack overflow); now the message shows its first 60 characters.
+  const std::string deep = "{\"x\": " + std::string(100000, '[') + std::string(100000, ']') + "}";
+  CHECK(errorText([&] { (void)Reader(params::parse(deep)).required<double>("x"); }) ==
+        "[wolfpack.param.type] /x: must be a number, got " + std::string(57, '[') + "...");
+
+  // A 2 MB misspelled key: the did-you-mean search cost 690 MB and 35 s, and the key was echoed whole.
+  const std::string key(2'000'000, 'a');
+  const std::string doc = R"({"sensors": {"imu": {"acc_noise": 1, "gyro_noise": 1, ")" + key + R"(": 2}}})";
+  const std::string text = readImu(doc.c_str());
+  CHECK(text == "[wolfpack.param.unknown_key] /sensors/imu/" + std::string(40, 'a') +
+                    "... (2000000 bytes): unknown key, expected one of \"acc_drift\", \"acc_noise\", \"gyro_drift\", "
+                    "\"gyro_noise\"");
+}

@@ -19,7 +19,8 @@
 //   * `//` and `/* */` comments are accepted (parameter files are written by people); nothing else
 //     beyond RFC 8259 JSON is.
 //   * The parse message keeps nlohmann's own text (byte offset, line, column, last read) after its
-//     "[json.exception.parse_error.N] " prefix.
+//     "[json.exception.parse_error.N] " prefix. Every exception of the parser becomes a
+//     params::Error (a number beyond double's range, 1e400, too).
 //
 // WARNING
 // -------
@@ -39,22 +40,42 @@
 namespace wolfpack::params {
 
 namespace detail {
-inline Error parseError(const nlohmann::json::parse_error& e, const std::string& source) {
+// nlohmann's text without its "[json.exception.<kind>.<id>] " prefix.
+inline std::string withoutPrefix(const nlohmann::json::exception& e) {
   std::string text = e.what();
   const std::size_t prefixEnd = text.find("] ");
   if (text.rfind("[json.exception.", 0) == 0 && prefixEnd != std::string::npos) text.erase(0, prefixEnd + 2);
-  return Error(ErrorKind::Parse, source, "invalid JSON at byte " + std::to_string(e.byte) + ": " + text);
+  return text;
+}
+inline Error parseError(const nlohmann::json::parse_error& e, const std::string& source) {
+  return Error(ErrorKind::Parse, source, "invalid JSON at byte " + std::to_string(e.byte) + ": " + withoutPrefix(e));
+}
+// Anything else the parser throws is a parse error too: a number too large for a double (1e400,
+// out_of_range.406) reached callers that catch params::Error as nlohmann's exception.
+inline Error parseError(const nlohmann::json::exception& e, const std::string& source) {
+  return Error(ErrorKind::Parse, source, "invalid JSON: " + withoutPrefix(e));
+}
+
+template <class Parse>
+nlohmann::json parseOrThrow(Parse&& parse, const std::string& source) {
+  try {
+    return parse();
+  } catch (const nlohmann::json::parse_error& e) {
+    throw parseError(e, source);
+  } catch (const nlohmann::json::exception& e) {
+    throw parseError(e, source);
+  }
 }
 }  // namespace detail
 
 // The JSON document in `text`; `source` names it in error messages.
 [[nodiscard]] inline nlohmann::json parse(std::string_view text, const std::string& source = "<string>") {
-  try {
-    return nlohmann::json::parse(text.begin(), text.end(), /*cb=*/nullptr, /*allow_exceptions=*/true,
-                                 /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw detail::parseError(e, source);
-  }
+  return detail::parseOrThrow(
+      [&] {
+        return nlohmann::json::parse(text.begin(), text.end(), /*cb=*/nullptr, /*allow_exceptions=*/true,
+                                     /*ignore_comments=*/true);
+      },
+      source);
 }
 
 // The JSON document in the file at `path`.
@@ -64,11 +85,9 @@ inline Error parseError(const nlohmann::json::parse_error& e, const std::string&
   if (std::filesystem::is_directory(path, ec)) throw Error(ErrorKind::File, name, "cannot open file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(ErrorKind::File, name, "cannot open file");
-  try {
-    return nlohmann::json::parse(in, /*cb=*/nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw detail::parseError(e, name);
-  }
+  return detail::parseOrThrow(
+      [&] { return nlohmann::json::parse(in, /*cb=*/nullptr, /*allow_exceptions=*/true, /*ignore_comments=*/true); },
+      name);
 }
 
 }  // namespace wolfpack::params

@@ -100,10 +100,40 @@ inline std::string escapePointerToken(std::string_view key) {
   return out;
 }
 
+// A key as error messages show it: whole up to 60 bytes, else its start and its length (a 2 MB
+// misspelled key was echoed whole).
+inline std::string shownKey(std::string_view key) {
+  constexpr std::size_t kMax = 60;
+  if (key.size() <= kMax) return std::string(key);
+  return std::string(key.substr(0, 40)) + "... (" + std::to_string(key.size()) + " bytes)";
+}
+
+// Writes compact JSON text of j into out until out holds `budget` characters. Recursion ends with
+// the budget (each level writes at least one character), so a value nested 100000 deep costs what a
+// short one does; json::dump() recursed through all of it and overflowed the stack.
+inline void dumpUpTo(const nlohmann::json& j, std::string& out, std::size_t budget) {
+  if (out.size() >= budget) return;
+  if (j.is_object() || j.is_array()) {
+    out += j.is_object() ? '{' : '[';
+    bool first = true;
+    for (const auto& item : j.items()) {
+      if (out.size() >= budget) return;
+      if (!first) out += ',';
+      first = false;
+      if (j.is_object()) out += nlohmann::json(shownKey(item.key())).dump() + ':';
+      dumpUpTo(item.value(), out, budget);
+    }
+    out += j.is_object() ? '}' : ']';
+  } else {
+    out += j.dump();  // a scalar: a string's dump is as long as the string, cut below
+  }
+}
+
 // Compact JSON text of a value, shortened for messages.
 inline std::string shortDump(const nlohmann::json& j) {
   constexpr std::size_t kMax = 60;
-  std::string text = j.dump();
+  std::string text;
+  dumpUpTo(j, text, kMax + 1);
   if (text.size() > kMax) text = text.substr(0, kMax - 3) + "...";
   return text;
 }
@@ -133,6 +163,10 @@ inline std::optional<std::string> nearestKey(std::string_view key, const std::se
   std::optional<std::string> best;
   std::size_t bestDistance = limit + 1;
   for (const std::string& k : known) {
+    // The distance is at least the length difference: skip what cannot be near before paying
+    // |key|·|k| (a 2 MB key cost 690 MB and 35 s).
+    const std::size_t gap = key.size() > k.size() ? key.size() - k.size() : k.size() - key.size();
+    if (gap >= bestDistance) continue;
     const std::size_t dist = editDistance(key, k);
     if (dist < bestDistance) {
       bestDistance = dist;
@@ -282,7 +316,7 @@ class Reader {
       if (!inside) continue;
       for (const auto& item : opened.node->items()) {
         if (opened.known.find(item.key()) != opened.known.end()) continue;
-        throw Error(ErrorKind::UnknownKey, objectPath + "/" + detail::escapePointerToken(item.key()),
+        throw Error(ErrorKind::UnknownKey, objectPath + "/" + detail::escapePointerToken(detail::shownKey(item.key())),
                     unknownKeyRule(item.key(), opened.known));
       }
     }

@@ -85,6 +85,16 @@ struct NonNegative {
   }
 };
 
+// standardDeviation(): a σ whose square and inverse square are normal doubles, 1e-150 <= v <= 1e150
+// (a σ of 1e-200 is > 0, but σ² underflows to 0: its prior was dropped, or every solve failed).
+struct StandardDeviation {
+  [[nodiscard]] std::string describe() const { return "must be a standard deviation in [1e-150, 1e150]"; }
+  template <detail::Number V>
+  [[nodiscard]] bool holds(const V& v) const {
+    return detail::lessEqual(1e-150, v) && detail::lessEqual(v, 1e150);
+  }
+};
+
 // inRange(lo, hi): lo <= v <= hi.
 template <detail::Number T>
 struct InRange {
@@ -141,6 +151,7 @@ struct Custom {
 
 [[nodiscard]] inline Positive positive() { return {}; }
 [[nodiscard]] inline NonNegative nonNegative() { return {}; }
+[[nodiscard]] inline StandardDeviation standardDeviation() { return {}; }
 
 template <detail::Number A, detail::Number B>
 [[nodiscard]] auto inRange(A lo, B hi) {
