@@ -59,6 +59,34 @@ TEST_CASE("io: malformed EuRoC files are reported with file and line", "[io][eur
                                                              "gyroscope_noise_density: 1e-4\ngyroscope_random_walk: 1e-5\n"
                                                              "accelerometer_noise_density: 2e-3\naccelerometer_random_walk: x\n"));
         }) == "[wolfpack.io.parse] wp_sensor.yaml:7: \"accelerometer_random_walk\" is not a number: \" x\"");
+  // Values the JSON path refuses, refused here too: nan/inf/1e400 in T_BS aborted the process in
+  // Ceres; a T_BS that is not rigid, and a zero noise (every IMU factor dropped), ran to exit 0.
+  const std::string noise = "rate_hz: 200\ngyroscope_noise_density: 1e-4\ngyroscope_random_walk: 1e-5\n"
+                            "accelerometer_noise_density: 2e-3\naccelerometer_random_walk: 3e-3\n";
+  auto sensorWith = [&](const std::string& data, const std::string& figures) {
+    return errorOf([&] { io::readEurocImuSensor(writeTemp("wp_sensor.yaml", "T_BS:\n  data: [" + data + "]\n" + figures)); });
+  };
+  const std::string identity = "1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1";
+  CHECK(sensorWith("nan, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1", noise) ==
+        "[wolfpack.io.parse] wp_sensor.yaml:2: T_BS data must be finite numbers (nan, inf or out of range)");
+  CHECK(sensorWith("1, 0, 0, 1e400, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1", noise) ==
+        "[wolfpack.io.parse] wp_sensor.yaml:2: T_BS data must be finite numbers (nan, inf or out of range)");
+  CHECK(sensorWith("2, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1", noise) ==
+        "[wolfpack.io.range] wp_sensor.yaml:2: T_BS must be a rigid transform (rotation R^T R = I to 1e-6, det R > 0; "
+        "last row 0 0 0 1)");
+  CHECK(sensorWith("-1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1", noise) ==  // a reflection
+        "[wolfpack.io.range] wp_sensor.yaml:2: T_BS must be a rigid transform (rotation R^T R = I to 1e-6, det R > 0; "
+        "last row 0 0 0 1)");
+  CHECK(sensorWith(identity, "rate_hz: 200\ngyroscope_noise_density: 0\ngyroscope_random_walk: 1e-5\n"
+                             "accelerometer_noise_density: 2e-3\naccelerometer_random_walk: 3e-3\n") ==
+        "[wolfpack.io.range] wp_sensor.yaml:4: \"gyroscope_noise_density\" must be > 0, got 0");
+  CHECK(sensorWith(identity, "rate_hz: 200\ngyroscope_noise_density: 1e-4\ngyroscope_random_walk: 1e-5\n"
+                             "accelerometer_noise_density: 2e-3\naccelerometer_random_walk: -3e-3\n") ==
+        "[wolfpack.io.range] wp_sensor.yaml:7: \"accelerometer_random_walk\" must be > 0, got -0.003");
+  const auto rotated = io::readEurocImuSensor(
+      writeTemp("wp_sensor.yaml", "T_BS:\n  data: [0, -1, 0, 0.1, 1, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]\n" + noise));
+  CHECK(rotated.T_B_S(0, 3) == 0.1);
+
   // Comments and blank lines are not data; CRLF line ends are accepted.
   const auto ok = io::readEurocImu(writeTemp("wp_ok.csv", header + "\n" + "1000,0.1,0.2,0.3,9.8,0.0,0.1\r\n"));
   REQUIRE(ok.size() == 1);

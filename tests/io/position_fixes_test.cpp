@@ -52,3 +52,20 @@ TEST_CASE("io: malformed position fixes name the file and the line", "[io][fixes
   CHECK(errorOf<io::WriteError>([&] { io::writePositionFixes(writeTemp("wp_f6.csv", ""), bad); }) ==
         "[wolfpack.io.value] wp_f6.csv:2: fix 0 is not finite or has sigma <= 0");
 }
+
+// Found by trying bad input (issue 14): the format's own column names as a plain header line were
+// refused; with CR-only line ends a '#' header made the whole file one comment, read as empty.
+TEST_CASE("io: a column-name header is accepted, CR-only line ends are refused", "[io][fixes][bad-input]") {
+  const auto fixes = io::readPositionFixes(writeTemp("wp_f7.csv", "t_ns, x, y, z, sigma\n1000,1,2,3,0.2\n2000,1,2,3,0.2\n"));
+  REQUIRE(fixes.size() == 2);
+  CHECK(fixes[1].t.ns() == 2000);
+  // Only as the first data line, and only the format's names: anything else is data, and wrong.
+  CHECK(errorOf([&] { io::readPositionFixes(writeTemp("wp_f8.csv", "t,x,y,z,sigma\n1000,1,2,3,0.2\n")); }) ==
+        "[wolfpack.io.parse] wp_f8.csv:1: field 1 is not a time stamp in ns: \"t\"");
+  CHECK(errorOf([&] { io::readPositionFixes(writeTemp("wp_f9.csv", "1000,1,2,3,0.2\nt_ns,x,y,z,sigma\n")); }) ==
+        "[wolfpack.io.parse] wp_f9.csv:2: field 1 is not a time stamp in ns: \"t_ns\"");
+  CHECK(errorOf([&] { io::readPositionFixes(writeTemp("wp_f10.csv", "# t_ns,x,y,z,sigma\r1000,1,2,3,0.2\r2000,1,2,3,0.2\r")); }) ==
+        "[wolfpack.io.parse] wp_f10.csv:1: carriage return inside a line: CR-only line ends? (use LF or CRLF)");
+  CHECK(io::readPositionFixes(writeTemp("wp_f11.csv", "1000,1,2,3,0.2\r\n")).size() == 1);  // CRLF stays fine
+  CHECK(io::readPositionFixes(writeTemp("wp_f12.csv", "# nothing but a comment\n")).empty());  // the caller says so
+}

@@ -8,7 +8,8 @@
 //   try { auto poses = io::readTum(path); } catch (const io::ReadError& e) { log(e.what()); }
 //
 // Invariants: what() is exactly "[" + id + "] " + where + ": " + what, so tests compare it whole.
-// Ids: wolfpack.io.file (open/create/write failed), wolfpack.io.parse (malformed content).
+// Ids: wolfpack.io.file (open/create/write failed), wolfpack.io.parse (malformed content),
+// wolfpack.io.range (well-formed, but a value no sensor has: zero noise, a T_BS that is not rigid).
 //
 // WARNING
 //  * `where` is the file's base name and the 1-based line number for content errors, the full path

@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <stdexcept>
@@ -126,12 +127,24 @@ inline EurocImuSensor readEurocImuSensor(const std::string& path) {
                       "\"" + key + "\" is not a number: \"" + value + "\"");
     return v;
   };
+  // The same rules as the JSON path (problem_json.hpp): a zero noise figure made every IMU factor
+  // singular, so each one was dropped and the run ended with exit 0.
+  auto positive = [&](const std::string& key) {
+    const double v = scalar(key);
+    if (!(v > 0)) {
+      char shown[32];
+      std::snprintf(shown, sizeof shown, "%g", v);
+      throw ReadError("wolfpack.io.range", name + ":" + std::to_string(line_of[text.find("\n" + key + ":") + 1]),
+                      "\"" + key + "\" must be > 0, got " + shown);
+    }
+    return v;
+  };
   EurocImuSensor s;
-  s.rate_hz = scalar("rate_hz");
-  s.gyro_noise = scalar("gyroscope_noise_density");
-  s.gyro_drift = scalar("gyroscope_random_walk");
-  s.acc_noise = scalar("accelerometer_noise_density");
-  s.acc_drift = scalar("accelerometer_random_walk");
+  s.rate_hz = positive("rate_hz");
+  s.gyro_noise = positive("gyroscope_noise_density");
+  s.gyro_drift = positive("gyroscope_random_walk");
+  s.acc_noise = positive("accelerometer_noise_density");
+  s.acc_drift = positive("accelerometer_random_walk");
   const auto tbs = text.find("\nT_BS:");
   const auto data = tbs == std::string::npos ? tbs : text.find("data:", tbs);
   const auto open = data == std::string::npos ? data : text.find('[', data);
@@ -141,15 +154,24 @@ inline EurocImuSensor readEurocImuSensor(const std::string& path) {
   std::replace(numbers.begin(), numbers.end(), ',', ' ');
   const char* p = numbers.c_str();
   int n = 0;
+  bool finite = true;
   for (char* stop = nullptr;; p = stop) {
     const double v = std::strtod(p, &stop);
     if (stop == p) break;
+    finite = finite && std::isfinite(v);  // strtod reads nan, inf and 1e400 (= inf) as numbers
     if (n < 16) s.T_B_S(n / 4, n % 4) = v;
     ++n;
   }
+  const std::string where = name + ":" + std::to_string(line_of[open]);
   if (n != 16 || std::string_view(p).find_first_not_of(" \t\r\n") != std::string_view::npos)
-    throw ReadError("wolfpack.io.parse", name + ":" + std::to_string(line_of[open]),
-                    "T_BS data must hold 16 numbers, got " + std::to_string(n));
+    throw ReadError("wolfpack.io.parse", where, "T_BS data must hold 16 numbers, got " + std::to_string(n));
+  if (!finite) throw ReadError("wolfpack.io.parse", where, "T_BS data must be finite numbers (nan, inf or out of range)");
+  // A rigid transform, as the JSON path requires of R_b_s: anything else was integrated as given.
+  const Eigen::Matrix3d R = s.T_B_S.topLeftCorner<3, 3>();
+  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() >= 1e-6 || !(R.determinant() > 0) ||
+      s.T_B_S.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
+    throw ReadError("wolfpack.io.range", where,
+                    "T_BS must be a rigid transform (rotation R^T R = I to 1e-6, det R > 0; last row 0 0 0 1)");
   return s;
 }
 

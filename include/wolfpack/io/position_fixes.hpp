@@ -10,8 +10,9 @@
 //   io::writePositionFixes("fixes.csv", fixes);   // "# t_ns,x,y,z,sigma" + one line each
 //
 // Invariants: as every reader here (io/detail/text_lines.hpp): '#' lines and empty lines are
-// comments; any other line has exactly 5 comma-separated finite numbers, stamps strictly increase,
-// sigma > 0, or io::ReadError names the file and the line. Nothing is skipped silently.
+// comments, and so is a first line `t_ns,x,y,z,sigma` (the column names); any other line has
+// exactly 5 comma-separated finite numbers, stamps strictly increase, sigma > 0, or io::ReadError
+// names the file and the line. Nothing is skipped silently; a file of no fix reads as empty.
 //
 // WARNING: a file is one sensor's clean record, so NaN values or stamps out of order are errors of
 // the file here; the estimator's own rules for such data (refuse and count) apply to data handed to
@@ -44,7 +45,7 @@ inline std::vector<PositionFix> readPositionFixes(const std::string& path) {
                                           [](TimeStamp t, const double (&v)[4], const std::string& where) {
     if (!(v[3] > 0)) throw ReadError("wolfpack.io.parse", where, "sigma must be > 0, got " + std::to_string(v[3]));
     return PositionFix{t, Eigen::Vector3d(v[0], v[1], v[2]), v[3]};
-  });
+  }, "t_ns,x,y,z,sigma");
 }
 
 /// Writes `# t_ns,x,y,z,sigma` and one line per fix (the shortest text of each double).

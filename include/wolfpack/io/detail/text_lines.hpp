@@ -12,7 +12,8 @@
 // Fields are checked in order, so the first bad field is reported before a wrong field count.
 //
 // Invariants: stamps strictly increase (the message quotes the stamp as written in the file);
-// a trailing '\r' (CRLF files) and blanks around comma-separated fields are accepted.
+// a trailing '\r' (CRLF files) and blanks around comma-separated fields are accepted; a '\r' inside
+// a line (CR-only line ends) is an error; a reader may name its column-name header line, skipped.
 //   * StampFormat kNanoseconds: a decimal integer (no sign, exponent or point rules beyond
 //     std::from_chars of int64).
 //   * StampFormat kSeconds: decimal seconds; plain decimal text ("1403715273.262142976") converts
@@ -191,15 +192,31 @@ std::string parseLine(std::string_view line, const std::string& where, Separator
 
 /// Every data line of a text file of N numbers per line → make(t, values, where), stamps strictly
 /// increasing. `where` ("file:line") is for make's own checks.
+/// `header`, when given, is the format's column-name line (e.g. "t_ns,x,y,z,sigma"): as the first
+/// non-comment line, blanks ignored, it is skipped, as a '#' line is; anything else there is data.
 template <int N, class Row, class Make>
-std::vector<Row> readRows(const std::string& path, Separator sep, StampFormat stamp_format, Make make) {
+std::vector<Row> readRows(const std::string& path, Separator sep, StampFormat stamp_format, Make make,
+                          std::string_view header = {}) {
   std::ifstream in = openOrThrow(path);
   std::vector<Row> rows;
   std::string line;
   const std::string name = baseName(path);
+  bool first_data_line = true;
   for (int number = 1; std::getline(in, line); ++number) {
-    if (isComment(line)) continue;
     const std::string where = name + ":" + std::to_string(number);
+    // A '\r' before the end: CR-only line ends, where the whole file is one line (a '#' first made
+    // it one comment, and the file read as empty).
+    if (const auto cr = line.find('\r'); cr != std::string::npos && line.find_first_not_of("\r", cr) != std::string::npos)
+      throw ReadError("wolfpack.io.parse", where, "carriage return inside a line: CR-only line ends? (use LF or CRLF)");
+    if (isComment(line)) continue;
+    if (first_data_line && !header.empty()) {
+      first_data_line = false;
+      std::string compact;
+      for (char c : line)
+        if (!isBlank(c)) compact += c;
+      if (compact == header) continue;
+    }
+    first_data_line = false;
     std::int64_t stamp = 0;
     double values[N - 1];
     const std::string stamp_text = parseLine<N>(line, where, sep, stamp_format, stamp, values);
