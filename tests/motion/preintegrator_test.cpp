@@ -290,6 +290,14 @@ TEST_CASE("motion: bad samples are refused with a status and change nothing", "[
   bad = u;
   bad[4] = -inf;
   CHECK(pre.integrate(stampOf(11, Fx::dt), bad) == motion::Status::kNonFinite);
+  // Finite but beyond any IMU (a gyro sample of 1e155 rad/s made the state NaN; Ceres then aborted).
+  bad = u;
+  bad[3] = 1e155;
+  CHECK(pre.integrate(stampOf(11, Fx::dt), bad) == motion::Status::kBeyondRange);
+  bad = u;
+  bad[0] = -1.0001e4;  // just past the default acc_range
+  CHECK(pre.integrate(stampOf(11, Fx::dt), bad) == motion::Status::kBeyondRange);
+  CHECK(motion::describe(motion::Status::kBeyondRange) == "sample refused: beyond the sensor's measurement range");
   CHECK(pre.integrate(stampOf(10, Fx::dt), u) == motion::Status::kDuplicate);
   CHECK(pre.integrate(stampOf(9, Fx::dt), u) == motion::Status::kOutOfOrder);
   CHECK(pre.integrate(stampOf(10, Fx::dt) + Duration::fromMilliseconds(51), u) == motion::Status::kGap);

@@ -18,6 +18,8 @@
 //   calibDriftCovariance(T) when kDynamicCalib.
 // Optionally `step(Δ̄, Q*, J*, u, c̄, dt)`, a fused update that exploits the model's sparsity; the
 // pre-integrator uses it when present, and tests compare it with the generic referenceStep().
+// Optionally `bool inRange(u)`: whether a finite sample is within the sensor's measurement range;
+// the pre-integrator refuses one that is not (Status::kBeyondRange) before integrating it.
 // Optionally `betweenJacobiansTimes(x_i, x_j, T, D, G, G_J_i*, G_J_j*)`: G·J_i and G·J_j for the
 // Jacobians of D = between(x_i, x_j, T), written to exploit their sparsity; the motion factor uses it
 // when present (a dense kDeltaDim × kStateDim product otherwise), and tests compare the two.

@@ -172,10 +172,14 @@ class Preintegrator {
     clearIntegrals();
   }
 
-  /// Integrates one sample; refuses (changing nothing) NaN/Inf, stamps not after the last, gaps, overflow.
+  /// Integrates one sample; refuses (changing nothing) NaN/Inf, samples beyond the model's range,
+  /// stamps not after the last, gaps, overflow.
   [[nodiscard]] Status integrate(TimeStamp t, const Data& u) {
     if (!started_) return Status::kNotStarted;
     if (!u.allFinite()) return Status::kNonFinite;
+    if constexpr (requires { model_.inRange(u); }) {  // a model with a measurement range (motion_model.hpp)
+      if (!model_.inRange(u)) return Status::kBeyondRange;
+    }
     const TimeStamp t_last = last();
     if (t < t_last) return Status::kOutOfOrder;
     if (t == t_last) return Status::kDuplicate;

@@ -11,8 +11,11 @@
 //    caller restarts the integration (a new keyframe, `reset(t, calib)`) or accepts the gap with a
 //    larger `max_gap`.
 //  * kBufferFull means the buffer capacity (a template argument) is reached; make a keyframe.
+//  * kBeyondRange: finite but no sensor of the kind reads it (a gyro sample of 1e155 rad/s made
+//    the state NaN, and Ceres aborted the process on it). The model says what its range is.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 
@@ -28,7 +31,30 @@ enum class Status : std::uint8_t {
   kNotStarted,   // no origin yet: call reset(t, calib) first
   kOutOfRange,   // a query or split time outside the buffered interval
   kBadCovariance,  // a measurement covariance that is not symmetric positive definite
+  kBeyondRange,    // a finite sample beyond the sensor's measurement range (e.g. ImuParams::gyro_range)
+  kTooFarAhead,    // a datum stamped further after the newest keyframe than its processor waits for
 };
+
+/// How many statuses there are (the last enumerator + 1): for tables indexed by status.
+inline constexpr std::size_t kStatusCount = static_cast<std::size_t>(Status::kTooFarAhead) + 1;
+
+/// A short name for tables and summaries ("non-finite", "duplicate", …).
+constexpr std::string_view shortName(Status s) {
+  switch (s) {
+    case Status::kOk: return "ok";
+    case Status::kNonFinite: return "non-finite";
+    case Status::kOutOfOrder: return "out of order";
+    case Status::kDuplicate: return "duplicate";
+    case Status::kGap: return "gap";
+    case Status::kBufferFull: return "buffer full";
+    case Status::kNotStarted: return "not started";
+    case Status::kOutOfRange: return "out of range";
+    case Status::kBadCovariance: return "bad covariance";
+    case Status::kBeyondRange: return "beyond the sensor's range";
+    case Status::kTooFarAhead: return "too far ahead";
+  }
+  return "unknown status";
+}
 
 constexpr std::string_view describe(Status s) {
   switch (s) {
@@ -41,6 +67,8 @@ constexpr std::string_view describe(Status s) {
     case Status::kNotStarted: return "refused: no origin, call reset() first";
     case Status::kOutOfRange: return "refused: time outside the buffered interval";
     case Status::kBadCovariance: return "measurement refused: covariance not symmetric positive definite";
+    case Status::kBeyondRange: return "sample refused: beyond the sensor's measurement range";
+    case Status::kTooFarAhead: return "datum refused: stamped too far ahead of the newest keyframe (max_lead)";
   }
   return "unknown status";
 }

@@ -41,11 +41,16 @@ struct ImuParams {
   S gyro_drift = S(1.9393e-5);  // σ_bg [rad/s²/√Hz]
   Eigen::Matrix<S, 3, 1> gravity = Eigen::Matrix<S, 3, 1>(S(0), S(0), S(-9.81));
   Eigen::Matrix<S, 3, 3> R_b_s = Eigen::Matrix<S, 3, 3>::Identity();
+  // Measurement range: a sample with |a_m| or |ω_m| above it is refused (Status::kBeyondRange).
+  // The defaults are far above any IMU's full scale (MEMS: 2–40 g, 4–70 rad/s) so that real data
+  // is never refused, and far below where the integration overflows (|ω| ~1e155 rad/s did).
+  S acc_range = S(1.0e4);   // [m/s²], ~1000 g
+  S gyro_range = S(1.0e3);  // [rad/s], ~57000 °/s
 
   template <class T>
   ImuParams<T> cast() const {
-    return {T(acc_noise), T(gyro_noise), T(acc_drift), T(gyro_drift), gravity.template cast<T>(),
-            R_b_s.template cast<T>()};
+    return {T(acc_noise),  T(gyro_noise), T(acc_drift), T(gyro_drift), gravity.template cast<T>(),
+            R_b_s.template cast<T>(), T(acc_range), T(gyro_range)};
   }
 };
 
@@ -74,6 +79,12 @@ class Imu {
       : params_(params), mounted_(!params.R_b_s.isIdentity(S(0))) {}
 
   const ImuParams<S>& params() const { return params_; }
+
+  /// Whether u is within the measurement range (Preintegrator::integrate refuses it otherwise).
+  bool inRange(const Data& u) const {
+    return u.template head<3>().squaredNorm() <= params_.acc_range * params_.acc_range &&
+           u.template tail<3>().squaredNorm() <= params_.gyro_range * params_.gyro_range;
+  }
 
   /// A rate holds over any part of its interval.
   Data fraction(const Data& u, S) const { return u; }
