@@ -253,8 +253,13 @@ TEST_CASE("problem json: misspelled keys and bad values name their path") {
 
   doc = helloDoc();
   doc["first_frame"]["state"]["O"]["value"] = {0.0, 0.0};
-  CHECK(helloError(doc) == "[wolfpack.param.range] /first_frame/state/O/value: must not be zero (ambient coefficients "
-                           "are normalized), got [0.0,0.0]");
+  CHECK(helloError(doc) == "[wolfpack.param.range] /first_frame/state/O/value: must have a nonzero rotation part of "
+                           "finite norm (ambient coefficients are normalized), got [0.0,0.0]");
+  doc["first_frame"]["state"]["O"]["value"] = {1e300, 1e300};  // its squared norm overflows: normalized to (0, 0)
+  CHECK(helloError(doc) == "[wolfpack.param.range] /first_frame/state/O/value: must have a nonzero rotation part of "
+                           "finite norm (ambient coefficients are normalized), got [1e+300,1e+300]");
+  doc["first_frame"]["state"]["O"]["value"] = {3.0, 4.0};  // any other scale is fine
+  CHECK_NOTHROW(readHello(doc));
 
   doc = helloDoc();
   doc["first_frame"]["state"]["O"]["sigma"] = {0.01, 0.01};
@@ -262,7 +267,11 @@ TEST_CASE("problem json: misspelled keys and bad values name their path") {
 
   doc = helloDoc();
   doc["first_frame"]["state"]["P"]["sigma"] = {0.01, 0.0};
-  CHECK(helloError(doc) == "[wolfpack.param.range] /first_frame/state/P/sigma/1: must be > 0, got 0.0");
+  CHECK(helloError(doc) ==
+        "[wolfpack.param.range] /first_frame/state/P/sigma/1: must be a standard deviation in [1e-150, 1e150], got 0.0");
+  doc["first_frame"]["state"]["P"]["sigma"] = {0.01, 1e-200};  // > 0, but its square underflows to 0
+  CHECK(helloError(doc) ==
+        "[wolfpack.param.range] /first_frame/state/P/sigma/1: must be a standard deviation in [1e-150, 1e150], got 1e-200");
 
   doc = helloDoc();
   doc["first_frame"]["mode"] = "prior";
@@ -328,6 +337,13 @@ TEST_CASE("problem json: the initial map is checked by landmark type and key") {
   doc["map"] = nlohmann::json::parse(R"([{"type": "PointLandmark2d", "id": 0, "state": {"P": {"value": [1, 2]}, "orientation": {"value": [0]}}}])");
   CHECK(helloError(doc) == "[wolfpack.param.unknown_key] /map/0/state/orientation: unknown key, expected one of \"P\"");
 
+  // Two map landmarks of one kind with one id were accepted (issue 14); the tracker finds them by id.
+  doc["map"] = nlohmann::json::parse(R"([{"type": "PointLandmark2d", "id": 4, "state": {"P": {"value": [1, 2]}}},
+                                          {"type": "PointLandmark2d", "id": 5, "state": {"P": {"value": [2, 2]}}},
+                                          {"type": "PointLandmark2d", "id": 4, "state": {"P": {"value": [3, 2]}}}])");
+  CHECK(helloError(doc) == "[wolfpack.param.range] /map/2/id: must be unique among the PointLandmark2d of the map "
+                           "(also /map/0/id), got 4");
+
   doc.erase("map");
   doc["mpa"] = nlohmann::json::array();
   CHECK(helloError(doc) == "[wolfpack.param.unknown_key] /mpa: unknown key, did you mean \"map\"?");
@@ -343,6 +359,11 @@ TEST_CASE("problem json: a landmark of the initial map is in the tree and the tr
   REQUIRE(p.map.size() == 1);
   CHECK(p.map[0].kind == "PointLandmark2d");
   CHECK(p.map[0].id == 0);
+
+  // Params built in code get the same rule from the constructor: one id, one landmark.
+  Estimator::Params twice = p;
+  twice.map.push_back(p.map[0]);
+  CHECK_THROWS_WITH(Estimator(twice), "wolfpack::Problem: params.map has two landmarks of kind \"PointLandmark2d\" with id 0");
 
   World w;
   Estimator est(p);
@@ -433,7 +454,8 @@ TEST_CASE("problem json: every motion model's parameters") {
   using ImuProc = MotionProcessor<"imu", motion::Imu>;
   params::Reader imu(params::parse(R"({"model": {"acc_noise": 0.01, "gyro_noise": 0.001, "acc_drift": 1e-4,
                                                  "gyro_drift": 1e-5, "gravity": [0, 0, -9.8],
-                                                 "R_b_s": [[0, -1, 0], [1, 0, 0], [0, 0, 1]]},
+                                                 "R_b_s": [[0, -1, 0], [1, 0, 0], [0, 0, 1]],
+                                                 "acc_range": 160, "gyro_range": 35},
                                        "time_tolerance": 0.001})"));
   const ImuProc::Params ip = imu.as<ImuProc::Params>();
   imu.finish();
@@ -443,7 +465,19 @@ TEST_CASE("problem json: every motion model's parameters") {
   CHECK(ip.model.params().gyro_drift == 1e-5);
   CHECK(ip.model.params().gravity == Eigen::Vector3d(0, 0, -9.8));
   CHECK(ip.model.params().R_b_s(0, 1) == -1.0);
+  CHECK(ip.model.params().acc_range == 160.0);  // a ±16 g accelerometer
+  CHECK(ip.model.params().gyro_range == 35.0);  // a ±2000 °/s gyro
+  CHECK(ip.model.inRange((Eigen::Matrix<double, 6, 1>() << 0, 0, 159, 0, 0, 34).finished()));
+  CHECK_FALSE(ip.model.inRange((Eigen::Matrix<double, 6, 1>() << 0, 0, 0, 0, 36, 0).finished()));
   CHECK(ip.time_tolerance == 0.001);
+  CHECK(errorText([] {
+          static_cast<void>(params::Reader(params::parse(R"({"model": {"gyro_range": 0}})")).as<ImuProc::Params>());
+        }) == "[wolfpack.param.range] /model/gyro_range: must be > 0, got 0");
+  // A tolerance as long as the longest sample step reached across the buffer (issue 14).
+  CHECK(errorText([] {
+          static_cast<void>(params::Reader(params::parse(R"({"time_tolerance": 10})")).as<ImuProc::Params>());
+        }) == "[wolfpack.param.range] /time_tolerance: must be < preintegrator.max_gap (1.000000 s, the longest sample "
+              "step), got 10");
   CHECK(errorText([] {
           static_cast<void>(params::Reader(params::parse(R"({"model": {"R_b_s": [[2, 0, 0], [0, 1, 0], [0, 0, 1]]}})"))
                                 .as<ImuProc::Params>());

@@ -144,6 +144,72 @@ TEST_CASE("problem: bad data is refused with its status and changes nothing") {
   motion::Pose2<double> x;
   REQUIRE(est.state(at(0.1), x));
   CHECK(x.p.x() == Approx(0.05));
+
+  // Where the user looks: every datum by its status, per processor (health.hpp).
+  const Health h = est.health();
+  REQUIRE(h.processors.size() == 3);
+  CHECK(h.processors[0].statuses[static_cast<std::size_t>(motion::Status::kDuplicate)] == 1);
+  CHECK(h.processors[1].refused() == 2);
+  CHECK(h.unused() == 8);
+  CHECK_FALSE(h.clean());
+  CHECK(describe(h) ==
+        "  odom/odom2d: 5 data, 2 ok, 3 refused (1 non-finite, 1 out of order, 1 duplicate); late 0, factors not made 0, "
+        "restarts 0\n"
+        "  rb/range_bearing: 2 data, 0 ok, 2 refused (1 non-finite, 1 bad covariance); late 0, factors not made 0, "
+        "restarts 0\n"
+        "  fix/absolute_pose: 4 data, 1 ok, 3 refused (1 non-finite, 1 out of order, 1 duplicate); late 0, factors not "
+        "made 0, restarts 0\n");
+}
+
+// One fix stamped an hour ahead made every later fix "out of order" (issue 14): a datum that would
+// wait further than max_lead after the newest keyframe is refused and does not move the order.
+TEST_CASE("problem: a fix far ahead of the newest keyframe is refused and blocks nothing") {
+  Estimator est(hello::params(false));
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  for (int k = 1; k <= 15; ++k) est.process<"odom">(at(0.1 * k), World::increment(0.1 * (k - 1), 0.1 * k));
+  PoseMeasurement<Space2d> fix;
+  fix.covariance = 0.01 * Eigen::Matrix3d::Identity();
+  const std::size_t factors = est.tree().factors<AbsolutePose<Space2d>>().size();
+  CHECK(est.process<"fix">(at(3600.0), fix) == motion::Status::kTooFarAhead);
+  CHECK(motion::describe(motion::Status::kTooFarAhead) ==
+        "datum refused: stamped too far ahead of the newest keyframe (max_lead)");
+  CHECK(est.processor<2>().stats().refused == 1);
+  REQUIRE(est.process<"fix">(at(1.0), fix) == motion::Status::kOk);  // joins the keyframe at 1 s
+  CHECK(est.tree().factors<AbsolutePose<Space2d>>().size() == factors + 1);
+  // Within max_lead (60 s) a datum waits, as before.
+  CHECK(est.process<"fix">(at(30.0), fix) == motion::Status::kOk);
+  CHECK(est.tree().check().ok());
+}
+
+// A time tolerance longer than the buffer's span made the vote reuse the origin keyframe: nothing
+// closed, the buffer filled, and every later sample was refused (issue 14: the IMU was lost).
+TEST_CASE("problem: a time tolerance longer than the buffer's span does not stop the keyframes") {
+  for (const double tolerance : {0.05, 100.0}) {
+    auto p = hello::params(false);
+    std::get<0>(p.processors).vote.max_time_span = 1e6;  // only the full-buffer vote fires
+    std::get<0>(p.processors).time_tolerance = tolerance;
+    Estimator est(p);
+    REQUIRE(est.process<"odom">(at(0.0), Eigen::Vector3d::Zero()) == motion::Status::kOk);
+    constexpr std::size_t kCapacity = std::remove_cvref_t<decltype(est.processor<0>().preintegrator())>::kCapacity;
+    const int n = static_cast<int>(2 * kCapacity + 10);
+    std::size_t refused = 0;
+    for (int k = 1; k <= n; ++k)
+      if (est.process<"odom">(TimeStamp::fromNanoseconds(k * 1'000'000LL), Eigen::Vector3d(1e-3, 0, 0)) != motion::Status::kOk)
+        ++refused;
+    INFO("time_tolerance " << tolerance);
+    CHECK(refused == 0);
+    // The vote fires one sample before the buffer is full: keyframes at (C − 1) and 2 (C − 1) ms.
+    std::vector<std::int64_t> frames;
+    for (const auto& [ns, h] : est.tree().trajectory()) frames.push_back(ns);
+    const auto ms = [](std::size_t k) { return static_cast<std::int64_t>(k) * 1'000'000LL; };
+    CHECK(frames == std::vector<std::int64_t>{0, ms(kCapacity - 1), ms(2 * (kCapacity - 1))});
+    CHECK(est.processor<0>().stats().keyframes_voted == 2);
+    CHECK(est.processor<0>().preintegrator().size() == static_cast<std::size_t>(n) - 2 * (kCapacity - 1));
+    motion::Pose2<double> x;
+    REQUIRE(est.state(TimeStamp::fromNanoseconds(n * 1'000'000LL), x));
+    CHECK(x.p.x() == Approx(n * 1e-3));  // no sample lost
+    CHECK(est.tree().check().ok());
+  }
 }
 
 TEST_CASE("problem: a gap longer than max_gap restarts the motion chain instead of losing the sensor") {

@@ -40,13 +40,16 @@
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
 #include <wolfpack/problem/composition.hpp>
+#include <wolfpack/problem/health.hpp>
 #include <wolfpack/problem/processor.hpp>
 #include <wolfpack/problem/problem_params.hpp>
 #include <wolfpack/problem/tree_manager.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/tree.hpp>
 
+#include <array>
 #include <cstddef>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -243,6 +246,14 @@ class Problem {
   template <meta::FixedString Name>
   auto& processorOf() { return std::get<kFirstProcessor<Composition::template kSensorIndex<Name>>>(processors_); }
   const Params& params() const { return params_; }
+  /// Every processor's data by status and its own counters (health.hpp; describe(health()) prints it).
+  Health health() const {
+    Health h;
+    [&]<std::size_t... P>(std::index_sequence<P...>) {
+      (h.processors.push_back(processorHealth<P>()), ...);
+    }(std::make_index_sequence<kNumProcessors>{});
+    return h;
+  }
   Manager& manager() { return manager_; }
   Backend& backend() { return backend_; }
 
@@ -302,9 +313,11 @@ class Problem {
     blocks.forEach([&](auto k, auto, auto& block) { list[k.value].applyTo(block); });
   }
 
-  // params.map: throws std::invalid_argument for a kind that is not one of LandmarkKinds.
+  // params.map: throws std::invalid_argument for a kind that is not one of LandmarkKinds, and for
+  // two landmarks of one kind with the same id (a tracker finds map landmarks by id: it saw one).
   void addInitialMap() {
     using Kinds = typename Composition::LandmarkKinds;
+    std::set<std::pair<std::size_t, int>> ids;
     for (const InitialLandmark& lm : params_.map) {
       const std::size_t kind = detail::indexOfName<Kinds>(lm.kind);
       if (kind == meta::Size<Kinds>)
@@ -313,7 +326,12 @@ class Problem {
       meta::withIndex<meta::Size<Kinds>>(kind, [&](auto k) {
         using L = meta::At<decltype(k)::value, Kinds>;
         L data{};
-        if constexpr (requires { data.id = lm.id; }) data.id = lm.id;
+        if constexpr (requires { data.id = lm.id; }) {
+          if (!ids.emplace(kind, lm.id).second)
+            throw std::invalid_argument("wolfpack::Problem: params.map has two landmarks of kind \"" + lm.kind +
+                                        "\" with id " + std::to_string(lm.id));
+          data.id = lm.id;
+        }
         tree_.landmark(tree_.addLandmark(std::move(data)))->blocks.forEach([&](auto b, auto, auto& block) {
           if (b.value < lm.blocks.size()) static_cast<void>(lm.blocks[b.value].applyTo(block));
         });
@@ -331,6 +349,7 @@ class Problem {
                   "(wheel angles) 2, Odom3d 6, Imu (acc, gyro) 6 rows)");
     if constexpr (requires(Proc& p) { p.process(ctx, t, data...); }) {
       const motion::Status s = std::get<P>(processors_).process(ctx, t, data...);
+      ++statuses_[P][static_cast<std::size_t>(s)];  // health(): every datum, by its status
       if (status == motion::Status::kOk) status = s;
     } else {
       static_assert(requires(Proc& p) { p.process(ctx, t, data...); },
@@ -338,6 +357,18 @@ class Problem {
                     "`Status process(Ctx&, TimeStamp, const Data&...)` for these data types");
     }
     return true;
+  }
+
+  template <std::size_t P>
+  ProcessorHealth processorHealth() const {
+    using Proc = meta::At<P, Processors>;
+    ProcessorHealth p;
+    p.sensor = std::string(meta::At<kSensorOfProcessor[P], Sensors>::kName.view());
+    p.processor = std::string(Proc::kName.view());
+    p.statuses = statuses_[P];
+    if constexpr (requires(const Proc& q) { { q.stats() } -> std::convertible_to<ProcessorStats>; })
+      p.stats = std::get<P>(processors_).stats();
+    return p;
   }
 
   template <std::size_t P, class State>
@@ -407,7 +438,7 @@ class Problem {
   // No predictor: the keyframe starts at the previous keyframe's values.
   void copyLastEstimate(tree::Handle<FrameT> f) {
     FrameT* frame = tree_.frame(f);
-    const tree::Handle<FrameT> prev = tree_.frameAtOrBefore(TimeStamp::fromNanoseconds(frame->t.ns() - 1));
+    const tree::Handle<FrameT> prev = tree_.frameAtOrBefore(frame->t - Duration::fromNanoseconds(1));
     const FrameT* from = tree_.frame(prev);
     if (!from) return;
     frame->blocks.forEach([&](auto k, auto key, auto& block) {
@@ -451,6 +482,7 @@ class Problem {
   tree::Handle<FrameT> first_frame_;
   std::size_t keyframes_made_ = 0;
   bool started_ = false;
+  std::array<std::array<std::size_t, motion::kStatusCount>, kNumProcessors> statuses_{};  // health()
 };
 
 }  // namespace wolfpack

@@ -28,7 +28,7 @@
 //   }
 //   <block>   {"value": […], "sigma": […], "fixed": false}   (BlockInit) value: the ambient or the
 //             tangent size of the key's group in the Problem's Space (SO2: (cos, sin) or an angle);
-//             sigma: the tangent size, every element > 0 (it sets a prior)
+//             sigma: the tangent size, every element a standard deviation in [1e-150, 1e150] (it sets a prior)
 //   <loss>    {"type": "none" | "huber" | "cauchy" | "soft_l1" | "arctan" | "tukey", "scale": 1.0}
 //   <vote>    {"enabled", "max_time_span", "max_buffer_length", "max_distance", "max_angle"}
 //   <processor>, by the core template it is:
@@ -37,9 +37,9 @@
 //       <model>  Odom2d, Odom3d  {"k_disp_to_disp", "k_disp_to_rot", "k_rot_to_rot", "min_disp_var", "min_rot_var"}
 //                Odom2dTwist     {"lin_noise", "ang_noise"}
 //                DiffDrive       {"k_wheel_var", "min_wheel_var"}
-//                Imu             {"acc_noise", "gyro_noise", "acc_drift", "gyro_drift", "gravity": [3],
+//                Imu             {"acc_noise", "gyro_noise", "acc_drift", "gyro_drift", "acc_range", "gyro_range", "gravity": [3],
 //                                 "R_b_s": [[3], [3], [3]]}
-//     AbsoluteProcessor  {"time_tolerance", "vote": <vote>, "loss": <loss>}
+//     AbsoluteProcessor  {"time_tolerance", "vote": <vote>, "loss": <loss>, "max_lead"}
 //     LandmarkTracker    {"time_tolerance", "min_tracked", "max_time_span", "loss": <loss>}
 //     FeatureTracker     {"time_tolerance", "min_tracks", "max_time_span", "max_new_features", "loss": <loss>}
 //     LoopCloser         {"time_tolerance", "min_keyframes_apart", "min_similarity", "max_distance",
@@ -99,6 +99,7 @@
 #include <array>
 #include <concepts>
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -191,10 +192,20 @@ BlockInit readBlock(const params::Reader& block) {
   BlockInit init = block.as<BlockInit>();
   if (init.value) {
     checkSize(block, "value", *init.value, G::kTangentDim, G::kAmbientDim);
-    if (G::kAmbientDim != G::kTangentDim && init.value->size() == G::kAmbientDim && init.value->norm() == 0.0)
-      throw params::Error(params::ErrorKind::Range, keyPath(block, "value"),
-                          "must not be zero (ambient coefficients are normalized)",
-                          params::detail::shortDump(block.json().at("value")));
+    // Ambient coefficients are normalized by G's constructor: a zero rotation part (SE2 (1, 0, 0, 0)
+    // passed a whole-vector check) or one whose squared norm overflows ([1e300, 1e300] became
+    // (0, 0)) is no element. Checked on the element's coefficients: X⁻¹X must be the identity's
+    // (Eigen leaves a zero vector as it is when normalizing, and log() of it reads as identity).
+    if constexpr (G::kAmbientDim != G::kTangentDim) {
+      if (init.value->size() == G::kAmbientDim) {
+        const G X{typename G::Coeffs(*init.value)};
+        if (!X.coeffs().allFinite() ||
+            !((X.inverse().compose(X).coeffs() - G::identity().coeffs()).norm() < 1e-9))
+          throw params::Error(params::ErrorKind::Range, keyPath(block, "value"),
+                              "must have a nonzero rotation part of finite norm (ambient coefficients are normalized)",
+                              params::detail::shortDump(block.json().at("value")));
+      }
+    }
   }
   if (init.sigma) checkSize(block, "sigma", *init.sigma, G::kTangentDim, G::kTangentDim);
   return init;
@@ -239,7 +250,7 @@ template <class P>
 void readWindow(params::Reader& r, P& p) {
   p.window = r.optional("window", p.window, params::rule("must be >= 2", [](std::size_t n) { return n >= 2; }));
   p.oldest = r.optional("oldest", p.oldest);
-  p.prior_sigma = r.optional("prior_sigma", p.prior_sigma, params::positive());
+  p.prior_sigma = r.optional("prior_sigma", p.prior_sigma, params::standardDeviation());
   p.remove_orphan_landmarks = r.optional("remove_orphan_landmarks", p.remove_orphan_landmarks);
 }
 
@@ -355,14 +366,16 @@ void readParams(params::Reader& r, WheelNoise<S>& n) {
 template <class S>
 void readParams(params::Reader& r, ImuParams<S>& p) {
   using Mat3 = Eigen::Matrix<S, 3, 3>;
-  p.acc_noise = r.optional("acc_noise", p.acc_noise, params::positive());
-  p.gyro_noise = r.optional("gyro_noise", p.gyro_noise, params::positive());
+  p.acc_noise = r.optional("acc_noise", p.acc_noise, params::standardDeviation());  // densities: σ²/dt must not underflow
+  p.gyro_noise = r.optional("gyro_noise", p.gyro_noise, params::standardDeviation());
   p.acc_drift = r.optional("acc_drift", p.acc_drift, params::nonNegative());
   p.gyro_drift = r.optional("gyro_drift", p.gyro_drift, params::nonNegative());
   p.gravity = r.optional("gravity", p.gravity);
   p.R_b_s = r.optional("R_b_s", p.R_b_s, params::rule("must be a rotation matrix (R^T R = I to 1e-6, det R > 0)", [](const Mat3& R) {
                          return (R.transpose() * R - Mat3::Identity()).norm() < S(1e-6) && R.determinant() > S(0);
                        }));
+  p.acc_range = r.optional("acc_range", p.acc_range, params::positive());
+  p.gyro_range = r.optional("gyro_range", p.gyro_range, params::positive());
 }
 
 template <class S>
@@ -397,7 +410,7 @@ namespace wolfpack {
 
 inline void readParams(params::Reader& r, BlockInit& b) {
   if (auto value = detail::json::optionalVector(r, "value")) b.value = std::move(value);
-  if (auto sigma = detail::json::optionalVector(r, "sigma", params::positive())) b.sigma = std::move(sigma);
+  if (auto sigma = detail::json::optionalVector(r, "sigma", params::standardDeviation())) b.sigma = std::move(sigma);
   b.fixed = r.optional("fixed", b.fixed);
 }
 
@@ -416,6 +429,14 @@ void readParams(params::Reader& r, P& p) {
   p.preintegrator = r.optional("preintegrator", p.preintegrator);
   p.vote = r.optional("vote", p.vote);
   detail::json::readTimingAndLoss(r, p);
+  // A tolerance is a fraction of a sample step; one as long as max_gap (the longest step) reaches
+  // across the buffer: another sensor's keyframe anywhere in it closed the whole buffer there.
+  if (Duration::fromSeconds(p.time_tolerance) >= p.preintegrator.max_gap)
+    throw params::Error(params::ErrorKind::Range, r.path() + "/time_tolerance",
+                        "must be < preintegrator.max_gap (" + std::to_string(p.preintegrator.max_gap.seconds()) +
+                            " s, the longest sample step)",
+                        params::detail::shortDump(r.has("time_tolerance") ? r.json().at("time_tolerance")
+                                                                          : nlohmann::json(p.time_tolerance)));
   p.reintegration_threshold = r.optional("reintegration_threshold", p.reintegration_threshold, params::nonNegative());
 }
 /// AbsoluteProcessor<…>::Params.
@@ -423,6 +444,7 @@ template <detail::json::AbsoluteParamsShape P>
 void readParams(params::Reader& r, P& p) {
   p.vote = r.optional("vote", p.vote);
   detail::json::readTimingAndLoss(r, p);
+  if constexpr (requires { p.max_lead; }) p.max_lead = r.optional("max_lead", p.max_lead, params::nonNegative());
 }
 /// LandmarkTracker<…>::Params.
 template <detail::json::TrackerParamsShape P>
@@ -476,8 +498,20 @@ typename ProblemT::Params readProblemParams(params::Reader& root) {
                   "CeresBackend include <wolfpack/solver/ceres/backend_params_json.hpp>");
     p.backend = root.optional("solver", p.backend);
   }
-  if (detail::json::present(root, "map"))
-    for (const params::Reader& entry : root.children("map")) p.map.push_back(detail::json::readLandmark<C>(entry));
+  if (detail::json::present(root, "map")) {
+    std::map<std::pair<std::string, int>, std::size_t> seen;  // (kind, id) → its index in "map"
+    for (const params::Reader& entry : root.children("map")) {
+      p.map.push_back(detail::json::readLandmark<C>(entry));
+      const InitialLandmark& lm = p.map.back();
+      if (!entry.has("id")) continue;  // a kind without ids
+      const auto [it, fresh] = seen.emplace(std::pair(lm.kind, lm.id), p.map.size() - 1);
+      if (!fresh)  // a tracker finds map landmarks by id: it would have seen one of the two
+        throw params::Error(params::ErrorKind::Range, entry.path() + "/id",
+                            "must be unique among the " + lm.kind + " of the map (also /map/" +
+                                std::to_string(it->second) + "/id)",
+                            std::to_string(lm.id));
+    }
+  }
   p.prune_empty_parents = root.optional("prune_empty_parents", p.prune_empty_parents);
   return p;
 }

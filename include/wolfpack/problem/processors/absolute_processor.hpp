@@ -13,7 +13,9 @@
 //   static auto vector(const Measurement&); static auto covariance(const Measurement&);  // fixed-size Eigen: checked per datum without allocating
 //
 // A datum stamped before the last accepted one is refused (kOutOfOrder), one at the same stamp too
-// (kDuplicate): a second factor from the same reading would count it twice.
+// (kDuplicate): a second factor from the same reading would count it twice. One that would wait
+// while stamped more than max_lead after the newest keyframe is refused (kTooFarAhead) and does not
+// count as accepted: a single fix an hour ahead made every later fix "out of order".
 //
 // Minimal use: plugins/absolute (AbsolutePoseProcessor), plugins/gnss.
 //
@@ -49,6 +51,7 @@ class AbsoluteProcessor {
     double time_tolerance = 0.005;  // [s]
     KeyframeVote vote{.enabled = false, .max_time_span = 0.0};
     tree::Loss loss{};
+    double max_lead = 60.0;  // [s] a waiting datum may be this far after the newest keyframe; 0: no limit
   };
   AbsoluteProcessor() : AbsoluteProcessor(Params{}) {}
   explicit AbsoluteProcessor(const Params& p) : params_(p) {}
@@ -70,11 +73,16 @@ class AbsoluteProcessor {
       ++stats_.refused;
       return t < last_ ? motion::Status::kOutOfOrder : motion::Status::kDuplicate;
     }
-    last_ = t;
-    ++stats_.processed;
     auto& tree = ctx.tree();
     auto kf = tree.frameNear(t, timeTolerance());
-    if (!kf && wantsKeyframe(ctx, t)) {
+    const bool votes = !kf && wantsKeyframe(ctx, t);
+    if (!kf && !votes && tooFarAhead(ctx, t)) {
+      ++stats_.refused;
+      return motion::Status::kTooFarAhead;
+    }
+    last_ = t;
+    ++stats_.processed;
+    if (votes) {
       ++stats_.keyframes_voted;
       kf = ctx.createKeyframe(t, timeTolerance());
     }
@@ -119,6 +127,12 @@ class AbsoluteProcessor {
     if (params_.vote.max_time_span <= 0) return true;
     const auto* last = ctx.tree().frame(ctx.tree().lastFrame());
     return !last || (t - last->t).seconds() >= params_.vote.max_time_span;
+  }
+
+  template <class Ctx>
+  bool tooFarAhead(Ctx& ctx, TimeStamp t) const {
+    const auto* newest = ctx.tree().frame(ctx.tree().lastFrame());
+    return params_.max_lead > 0 && newest && t - newest->t > Duration::fromSeconds(params_.max_lead);
   }
 
   template <class Ctx>

@@ -24,9 +24,10 @@
 //   est.process<"imu">(t, u);          // u: Model::Data (IMU: acc, gyro)
 //
 // Invariants: process() allocates nothing unless a keyframe is made; a refused sample (NaN, out of
-// order, duplicate, full buffer) changes nothing and its motion::Status is returned. A sample after
-// a gap longer than max_gap is refused (kGap) too, but restarts the motion chain at its stamp
-// (restartAfterGap), so the sensor is not lost for good.
+// order, duplicate, beyond the sensor's range) changes nothing and its motion::Status is returned.
+// A sample after a gap longer than max_gap is refused (kGap) too, but restarts the motion chain at
+// its stamp (restartAfterGap), so the sensor is not lost for good. The vote's keyframe is looked for
+// within min(time_tolerance, half the buffer's span), so it is never the origin.
 //
 // WARNING
 //  * The sensor policy must declare the calibration key: in DynamicKeys for a dynamic calibration
@@ -116,7 +117,9 @@ class MotionProcessor {
     }
     if (vote()) {
       ++stats_.keyframes_voted;
-      const auto kf = ctx.createKeyframe(t, timeTolerance());
+      // Never within reach of the origin: a time_tolerance longer than the buffer's span reused the
+      // origin keyframe, closed nothing, and the full buffer then refused the sensor for good.
+      const auto kf = ctx.createKeyframe(t, std::min(timeTolerance(), (t - pre_.origin()) / 2));
       if (kf) closeAt(ctx, Ctx::TreeT::ref(kf), ctx.tree().frame(kf)->t);
     }
     return motion::Status::kOk;

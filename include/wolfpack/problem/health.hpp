@@ -1,0 +1,71 @@
+// wolfpack/problem/health.hpp — what happened to the data: per processor, every datum by the status
+// it got, and what was accepted but not used (late, factors not made, chains restarted).
+//
+// What: Problem::health() returns a Health (one ProcessorHealth per processor, in composition
+// order); describe(health) is its text, one line per processor, for a program's output:
+//   odom/odom2d: 16 data, 14 ok, 2 refused (1 non-finite, 1 out of order); late 0, factors not made 0, restarts 0
+// A counter nobody prints is how a dropped factor went unnoticed (an odometry chain cut 18 times
+// on MRCLAM was found by printing the tree): the examples print this at their end.
+//
+// Minimal use:
+//   std::cout << describe(est.health());
+//   if (!est.health().clean()) …   // something was refused, dropped or not made
+//
+// Invariants: statuses[s] counts the calls of process<>() on that processor that returned s (the
+// Problem counts them, so every processor is covered); stats are the processor's own
+// (processor.hpp), zero for a processor that keeps none.
+#pragma once
+
+#include <wolfpack/motion/status.hpp>
+#include <wolfpack/problem/processor.hpp>
+
+#include <array>
+#include <cstddef>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace wolfpack {
+
+struct ProcessorHealth {
+  std::string sensor;     // the sensor's name in the composition
+  std::string processor;  // the processor's kName
+  std::array<std::size_t, motion::kStatusCount> statuses{};  // data handed to it, by returned status
+  ProcessorStats stats;
+
+  std::size_t data() const { return std::accumulate(statuses.begin(), statuses.end(), std::size_t{0}); }
+  std::size_t refused() const { return data() - statuses[0]; }
+  /// Data or factors that were given but do not constrain anything.
+  std::size_t unused() const { return refused() + stats.late + stats.invalid_factors; }
+};
+
+struct Health {
+  std::vector<ProcessorHealth> processors;
+  std::size_t unused() const {
+    std::size_t n = 0;
+    for (const ProcessorHealth& p : processors) n += p.unused();
+    return n;
+  }
+  bool clean() const { return unused() == 0; }
+};
+
+/// One line per processor: data, refused by status, late, factors not made, restarts.
+inline std::string describe(const Health& h) {
+  std::string out;
+  for (const ProcessorHealth& p : h.processors) {
+    out += "  " + p.sensor + "/" + p.processor + ": " + std::to_string(p.data()) + " data, " +
+           std::to_string(p.statuses[0]) + " ok, " + std::to_string(p.refused()) + " refused";
+    std::string why;
+    for (std::size_t s = 1; s < motion::kStatusCount; ++s) {
+      if (p.statuses[s] == 0) continue;
+      why += (why.empty() ? "" : ", ") + std::to_string(p.statuses[s]) + " " +
+             std::string(motion::shortName(static_cast<motion::Status>(s)));
+    }
+    if (!why.empty()) out += " (" + why + ")";
+    out += "; late " + std::to_string(p.stats.late) + ", factors not made " + std::to_string(p.stats.invalid_factors) +
+           ", restarts " + std::to_string(p.stats.restarts) + "\n";
+  }
+  return out;
+}
+
+}  // namespace wolfpack
