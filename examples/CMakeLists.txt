@@ -18,6 +18,11 @@ if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
     add_test(NAME "examples: hello_wolfpack runs and solves" COMMAND hello_wolfpack)
     set_tests_properties("examples: hello_wolfpack runs and solves" PROPERTIES
       PASS_REGULAR_EXPRESSION "after solving.*landmark 2: position error 0\\.0[0-4]")
+    # A map landmark of the JSON's own (id 3, as in docs/json.md): the report read past the truth table.
+    add_test(NAME "examples: hello_wolfpack with a map landmark it does not simulate"
+             COMMAND hello_wolfpack ${CMAKE_CURRENT_SOURCE_DIR}/hello_wolfpack_map.json)
+    set_tests_properties("examples: hello_wolfpack with a map landmark it does not simulate" PROPERTIES
+      PASS_REGULAR_EXPRESSION "after solving.*landmark 3: at \\(4\\.0000, 2\\.0000\\) m, not one of the simulated")
   endif()
 endif()
 
@@ -39,6 +44,18 @@ if(TARGET imu_gnss AND WOLFPACK_BUILD_TESTS)
                     LIBS imu_gnss_estimator wolfpack::ceres)
   target_compile_definitions(example_imu_gnss_tests PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_test(NAME "examples: imu_gnss runs its simulated default" COMMAND imu_gnss --quiet)
+  # Inputs that ran to exit 0 without a word, or hung (issue 14): each must name what is wrong.
+  set(_bad ${CMAKE_CURRENT_SOURCE_DIR}/imu_gnss/testdata)
+  add_test(NAME "examples: imu_gnss refuses fixes that all lie outside the IMU's span"
+           COMMAND imu_gnss --quiet --fixes ${_bad}/fixes_outside_imu.csv)
+  add_test(NAME "examples: imu_gnss refuses a fix file with no fix" COMMAND imu_gnss --quiet --fixes ${_bad}/fixes_empty.csv)
+  add_test(NAME "examples: imu_gnss refuses a fix rate whose period rounds to 0 ns" COMMAND imu_gnss --quiet --rate 1e10)
+  set_tests_properties("examples: imu_gnss refuses fixes that all lie outside the IMU's span" PROPERTIES
+    PASS_REGULAR_EXPRESSION "none of the 2 fixes lies in the IMU's span")
+  set_tests_properties("examples: imu_gnss refuses a fix file with no fix" PROPERTIES
+    PASS_REGULAR_EXPRESSION "fixes_empty.csv: no fix in the file")
+  set_tests_properties("examples: imu_gnss refuses a fix rate whose period rounds to 0 ns" PROPERTIES
+    PASS_REGULAR_EXPRESSION "period of at least 1 ns" TIMEOUT 60)
   set_tests_properties("examples: imu_gnss runs its simulated default" PROPERTIES
     PASS_REGULAR_EXPRESSION "leaving the window: +RMSE 0\\.0[0-9]")
 endif()

@@ -56,8 +56,13 @@ void report(Estimator& est) {
   }
   using Landmark = Estimator::TreeT::LandmarkT<PointLandmark2d>;
   est.tree().landmarks<PointLandmark2d>().forEach([&](auto, const Landmark& n) {
+    const Eigen::Vector2d p = n.blocks.state.get<key::P>().coeffs();
+    if (n.data.id < 0 || static_cast<std::size_t>(n.data.id) >= kLandmarks.size()) {  // a map entry of the JSON's own
+      std::printf("  landmark %d: at (%.4f, %.4f) m, not one of the simulated ones (no truth)\n", n.data.id, p.x(), p.y());
+      return;
+    }
     std::printf("  landmark %d: position error %.4f m\n", n.data.id,
-                (n.blocks.state.get<key::P>().coeffs() - kLandmarks[static_cast<std::size_t>(n.data.id)]).norm());
+                (p - kLandmarks[static_cast<std::size_t>(n.data.id)]).norm());
   });
 }
 
@@ -91,6 +96,7 @@ int main(int argc, char** argv) try {
   std::cout << "\n" << r.brief << "\n\n=== after solving ===\n";
   tree::print(std::cout, est.tree(), {.depth = 4, .states = true});
   report(est);
+  std::cout << "\ndata, by processor:\n" << describe(est.health());
   return r.solved ? 0 : 1;
 } catch (const std::exception& e) {
   std::cerr << "hello_wolfpack: " << e.what() << '\n';

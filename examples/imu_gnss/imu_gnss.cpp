@@ -108,21 +108,10 @@ std::string eurocTruthFile(const std::string& dir) {
   throw std::runtime_error(dir + ": no groundtruth_*_fullstate_20hz.csv (the 20 Hz full-state ground truth)");
 }
 
-const char* statusName(motion::Status s) {
-  switch (s) {
-    case motion::Status::kNonFinite: return "non-finite";
-    case motion::Status::kOutOfOrder: return "out of order";
-    case motion::Status::kDuplicate: return "duplicate";
-    case motion::Status::kGap: return "gap";
-    case motion::Status::kBadCovariance: return "bad covariance";
-    default: return "other";
-  }
-}
-
 void printRefusals(const char* what, const std::map<motion::Status, std::size_t>& m) {
   std::printf("  %-5s refused:", what);
   if (m.empty()) std::printf(" none");
-  for (const auto& [s, n] : m) std::printf(" %zu %s", n, statusName(s));
+  for (const auto& [s, n] : m) std::printf(" %zu %s", n, std::string(motion::shortName(s)).c_str());
   std::printf("\n");
 }
 
@@ -158,10 +147,12 @@ void summary(const ig::Inputs& in, const ig::Report& r, const Cli& cli) {
               r.imu_latency_us.p99, r.imu_latency_us.max);
   std::printf("  wall %.2f s for %.1f s of data: %.0fx faster than real time\n", r.wall_seconds, r.data_seconds, r.realtimeFactor());
   std::printf("  profile (wall time per call):\n%s", r.profile.c_str());
+  std::printf("  data, by processor:\n%s", r.health.c_str());
   printRefusals("IMU", r.refused.imu);
   printRefusals("GNSS", r.refused.gnss);
-  std::printf("  IMU gaps: %zu (%zu longer than max_gap: the motion chain restarted); fixes too late for any keyframe: %zu\n",
-              r.imu_gaps, r.imu_restarts, r.fixes_late);
+  std::printf("  IMU gaps: %zu (%zu longer than max_gap: the motion chain restarted); fixes too late for any keyframe: %zu;"
+              " outside the IMU's span: %zu\n",
+              r.imu_gaps, r.imu_restarts, r.fixes_late, r.fixes_outside_imu);
 }
 
 }  // namespace
@@ -172,6 +163,7 @@ int main(int argc, char** argv) try {
                  : cli.euroc.empty() ? ig::simulatedFlight(60.0, cli.synth) : ig::euroc(cli.euroc, eurocTruthFile(cli.euroc), cli.synth);
   if (!cli.fixes_in.empty()) {
     in.fixes = io::readPositionFixes(cli.fixes_in);
+    if (in.fixes.empty()) throw std::runtime_error(cli.fixes_in + ": no fix in the file (only comments and empty lines)");
     in.lever.reset();  // unknown: someone else's fixes
     in.name += ", fixes from " + cli.fixes_in;
   }
@@ -198,6 +190,11 @@ int main(int argc, char** argv) try {
   const ig::Report r = ig::run(in, ig::loadParams(cli.params), opt);
   if (show_progress) std::fprintf(stderr, "\r        \r");
   summary(in, r, cli);
+  if (!in.fixes.empty() && r.fixes == 0) {  // e.g. µs stamps read as ns: a run of dead reckoning, not a result
+    std::fprintf(stderr, "imu_gnss: none of the %zu fixes lies in the IMU's span [%.3f, %.3f] s: stamps must be integer ns"
+                 " on the IMU's clock\n", in.fixes.size(), in.imu.front().t.seconds(), in.imu.back().t.seconds());
+    return 3;
+  }
   if (!cli.rover.empty()) {  // canada_planetary_rover: no truth; fix residuals and the reference poses
     const ig::RoverFigures f = ig::roverFigures(in, r, ig::roverReference(cli.rover));
     const Eigen::Vector3d& p0 = in.initial->p;

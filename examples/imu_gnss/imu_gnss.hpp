@@ -163,6 +163,8 @@ struct Report {
   std::size_t imu_restarts = 0;                    // of them, longer than max_gap: the chain restarted
   std::size_t outliers = 0;
   std::size_t fixes_late = 0;
+  std::string health;                               // describe(est.health()) at the end (problem/health.hpp)
+  std::size_t fixes_outside_imu = 0;                // before the first or after the last IMU sample: not processed
   std::map<std::int64_t, KeyframeEstimate> trajectory;  // every keyframe, as it left the window (or now)
   std::vector<double> fix_residuals_m;              // |z − (p + R l)| of the final window's fixes
   std::string profile;                              // the Profiler's table (problem/profiler.hpp)

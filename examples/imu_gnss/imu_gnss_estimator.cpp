@@ -25,13 +25,16 @@ std::vector<io::PositionFix> synthesizeFixes(const std::vector<io::EurocState>& 
   // On the grid t0 + k/rate, each at the first truth stamp at or after its grid time (1 ms early is
   // still on time: truth stamps jitter by microseconds).
   const Duration period = Duration::fromSeconds(1.0 / s.rate_hz), early = Duration::fromSeconds(1e-3);
+  if (!(s.rate_hz > 0) || period <= Duration())  // 1e10 Hz rounds to a 0 ns period: the grid never advanced
+    throw std::invalid_argument("fix rate " + std::to_string(s.rate_hz) + " Hz: must be > 0 with a period of at least 1 ns");
   std::optional<TimeStamp> next;
   for (const auto& x : truth) {
     if (next && x.t + early < *next) continue;
     const Eigen::Vector3d antenna = x.p + x.q * s.lever;
     fixes.push_back({x.t, antenna + s.sigma * Eigen::Vector3d(n(rng), n(rng), n(rng)), s.sigma});
     next = next ? *next + period : x.t + period;
-    while (*next <= x.t + early) *next += period;
+    // The first grid time after x.t + early, in one step (a loop of period steps took 1e8 of them at 1e9 Hz).
+    if (*next <= x.t + early) *next += period * ((x.t + early - *next).ns() / period.ns() + 1);
   }
   return fixes;
 }
@@ -220,7 +223,7 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
     // not sent), a NaN and a stale sample every 10 s, a NaN and a repeated fix every 50th fix.
     if (bad.bad_data && k > 0 && k % 6000 < 20) continue;
     if (bad.bad_data && k >= 24000 && k < 24300) continue;  // and once 1.5 s: longer than max_gap
-    if (k > 0 && (s.t - in.imu[k - 1].t).ns() * 2 > nominal.ns() * 3) ++r.imu_gaps;
+    if (k > 0 && (s.t - in.imu[k - 1].t) * 2 > nominal * 3) ++r.imu_gaps;
     if (bad.bad_data && (k % 6000 == 20 || k == 24300)) ++r.imu_gaps;
     const auto t0 = Clock::now();
     count(r.refused.imu, est.process<"imu">(s.t, s.u));
@@ -239,7 +242,10 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
     solveIfNewKeyframe();
     for (; next_fix < in.fixes.size() && in.fixes[next_fix].t <= s.t; ++next_fix) {
       const io::PositionFix& f = in.fixes[next_fix];
-      if (f.t < in.imu.front().t) continue;
+      if (f.t < in.imu.front().t) {  // before the IMU: no keyframe to join, reported as such
+        ++r.fixes_outside_imu;
+        continue;
+      }
       const GnssFix fix{f.p, Eigen::Matrix3d::Identity() * (f.sigma * f.sigma)};
       {
         const ScopedTimer timer(prof, sec_fix);
@@ -256,10 +262,12 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
     }
     if (opt.progress && k % every_percent == 0) opt.progress(static_cast<double>(k) / static_cast<double>(in.imu.size()));
   }
+  r.fixes_outside_imu += in.fixes.size() - next_fix;  // after the last IMU sample
   r.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
   r.data_seconds = (in.imu.back().t - in.imu.front().t).seconds();
   r.keyframes = est.keyframesMade();
   r.fixes_late = est.processor<1>().stats().late;
+  r.health = describe(est.health());
   r.imu_restarts = est.processor<0>().stats().restarts;
   r.solve_ms = quantiles(solve_ms);
   r.imu_latency_us = quantiles(latency_us);

@@ -54,6 +54,23 @@ TEST_CASE("imu_gnss: fixes written to CSV replay the run exactly", "[example][im
   CHECK(replay.bias == first.bias);
 }
 
+// --rate 1e10 hung (the period rounded to 0 ns and the grid never advanced); 1e9 Hz stepped the grid
+// one nanosecond at a time. A zero period is refused by name; any other rate takes one step per fix.
+TEST_CASE("imu_gnss: fix synthesis refuses a zero period and jumps the grid at any rate", "[example][imu_gnss]") {
+  const ig::Inputs in = ig::simulatedFlight(5.0);
+  ig::FixSynthesis s;
+  s.rate_hz = 1e10;
+  CHECK_THROWS_WITH(ig::synthesizeFixes(in.truth, s), Catch::Contains("period of at least 1 ns"));
+  s.rate_hz = 0.0;
+  CHECK_THROWS_WITH(ig::synthesizeFixes(in.truth, s), Catch::Contains("must be > 0"));
+  s.rate_hz = 1e9;  // every truth stamp is a fix
+  CHECK(ig::synthesizeFixes(in.truth, s).size() == in.truth.size());
+  s.rate_hz = 1e-10;  // a period of 317 years saturates: the first truth stamp only
+  CHECK(ig::synthesizeFixes(in.truth, s).size() == 1);
+  s.rate_hz = 5.0;
+  CHECK(ig::synthesizeFixes(in.truth, s).size() == in.fixes.size());  // the grid of the flight itself
+}
+
 TEST_CASE("imu_gnss: EuRoC V1_01, clean and with 5 % outliers", "[example][imu_gnss][data]") {
   ig::Inputs in = eurocV101();
   const ig::Report clean = ig::run(in, defaults());
