@@ -54,9 +54,20 @@ function(wolfpack_test_flags target)
   wolfpack_warnings(${target})
 endfunction()
 
+# Test TUs of one executable are compiled WOLFPACK_TEST_UNITY_BATCH at a time as one unity TU: they
+# instantiate the same groups, Eigen sizes and checkers, which then compile once (under both
+# sanitizers tests/lie's laws + jacobians: 209 s CPU apart, 182 s as one; tests/solver's three
+# files 509 s apart, 419 s as one). A helper in an anonymous namespace must therefore have a name
+# of its own within its executable. 1: every file alone.
+set(WOLFPACK_TEST_UNITY_BATCH "4" CACHE STRING "Test files compiled together as one unity TU (1: each alone)")
+
 function(wolfpack_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  if(WOLFPACK_TEST_UNITY_BATCH GREATER 1)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH
+                                             UNITY_BUILD_BATCH_SIZE ${WOLFPACK_TEST_UNITY_BATCH})
+  endif()
   target_link_libraries(${name} PRIVATE wolfpack::wolfpack wolfpack_test_support Catch2::Catch2WithMain ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")

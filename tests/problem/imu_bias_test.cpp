@@ -1,5 +1,7 @@
 // IMU at rest with an absolute pose sensor: the Problem tracks the simulated bias to within the
 // uncertainty the solver reports for it.
+#include "support/time.hpp"
+
 #include "problem/imu_pose.hpp"
 
 #include <wolfpack/tree/tree_io.hpp>
@@ -8,10 +10,7 @@
 
 namespace wolfpack::test {
 namespace {
-
 using E = imupose::Estimator<>;
-
-TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
 
 }  // namespace
 

@@ -1,5 +1,7 @@
 // A Problem type's parameters from JSON (problem_json.hpp): a whole file equals the hand-filled
 // hello world, every rejection is asserted word for word, and the initial map reaches the tree.
+#include "support/time.hpp"
+
 #include "problem/hello_world.hpp"
 
 #include <wolfpack/problem/problem_json.hpp>
@@ -14,12 +16,9 @@
 
 namespace wolfpack::test {
 namespace {
-
 using hello::Estimator;
 using hello::World;
 using wolfpack_test::errorText;
-
-TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
 
 // The hello world of hello_world.hpp, every key of the schema written out (values: hello::params(true),
 // else the defaults of the structs).

@@ -1,4 +1,6 @@
 // A whole Problem: processors, keyframe broadcast and join, buffer split, Ceres back-end.
+#include "support/time.hpp"
+
 #include "problem/hello_world.hpp"
 
 #include <wolfpack/tree/tree_io.hpp>
@@ -7,11 +9,8 @@
 
 namespace wolfpack::test {
 namespace {
-
 using hello::Estimator;
 using hello::World;
-
-TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
 
 // Runs the hello world for `seconds`: odometry at 10 Hz, range-bearing at 1 Hz (offset 0.5 s, so
 // its captures wait for the odometry's keyframes or vote their own).

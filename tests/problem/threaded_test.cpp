@@ -1,6 +1,8 @@
 // The Ceres back-end on its own thread: processors keep processing and state(t) keeps answering
 // while a solve runs; the estimate arrives by poll() and matches the synchronous solve. Built as
 // its own executable so CI can also run it under ThreadSanitizer.
+#include "support/time.hpp"
+
 #include "problem/hello_world.hpp"
 
 #include <chrono>
@@ -8,11 +10,8 @@
 
 namespace wolfpack::test {
 namespace {
-
 using hello::Estimator;
 using hello::World;
-
-TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
 
 struct Run {
   std::size_t solves = 0;

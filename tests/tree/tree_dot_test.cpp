@@ -1,5 +1,7 @@
 // writeDot: the factor graph of a small tree, checked by structure (nodes, edges, styles, order)
 // since graphviz is not installed to render it.
+#include "support/time.hpp"
+
 #include "tree/tree_fixtures.hpp"
 
 #include <wolfpack/tree/tree_dot.hpp>
@@ -15,12 +17,9 @@
 
 namespace wolfpack::test {
 namespace {
-
 using treefx::Tree;
 using tree::NodeRef;
 using FrameH = tree::Handle<Tree::FrameT>;
-
-TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
 
 /// The DOT text split into declared nodes (name → attribute list, in order) and edges.
 struct Dot {

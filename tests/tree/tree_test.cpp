@@ -1,5 +1,7 @@
 // The tree: links both ways, activation, removal cascades and pruning, check() after thousands of
 // random insertions and removals.
+#include "support/time.hpp"
+
 #include "tree/tree_fixtures.hpp"
 
 #include <catch2/catch.hpp>
@@ -10,12 +12,9 @@
 
 namespace wolfpack::test {
 namespace {
-
 using treefx::Tree;
 using tree::NodeKind;
 using tree::NodeRef;
-
-TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
 
 std::string problems(const tree::CheckReport& r) {
   std::string s;

@@ -3,6 +3,8 @@
 // flat-earth (tangent-plane) approximation.
 #include <wolfpack/plugins/gnss/geodetic.hpp>
 
+#include "degrees.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <Eigen/Core>
@@ -13,11 +15,11 @@
 #include <random>
 
 using namespace wolfpack;
+using gnss::test::deg;
 using gnss::Geodetic;
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-double deg(double d, double m = 0, double s = 0) { return (d + m / 60 + s / 3600) * kPi / 180; }
 /// The spacing of doubles at |x|: the resolution of an ECEF coordinate of that size.
 double ulp(double x) { return std::nextafter(std::abs(x), std::numeric_limits<double>::infinity()) - std::abs(x); }
 }  // namespace

@@ -2,16 +2,17 @@
 // meridian arc at 45° on a UTM central meridian, and grid round trips across a zone.
 #include <wolfpack/plugins/gnss/utm.hpp>
 
+#include "degrees.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <numbers>
 
 using namespace wolfpack;
+using gnss::test::deg;
 
 namespace {
-constexpr double kPi = std::numbers::pi;
-double deg(double d, double m = 0, double s = 0) { return (d + m / 60 + s / 3600) * kPi / 180; }
 // IOGP Publication 373-7-2 (EPSG Guidance Note 7-2), Transverse Mercator (USGS formulas) example:
 // OSGB 1936 / British National Grid on the Airy 1830 ellipsoid.
 gnss::TransverseMercator britishNationalGrid() {

@@ -4,6 +4,8 @@
 // that recovers the noise-free trajectory from perturbed estimates — with the odometry factors
 // removed too, so the point features alone do it. Then the tracker joining the odometry's keyframes
 // (incoming at a keyframe, and last at a keyframe broadcast after it).
+#include "support/time.hpp"
+
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/plugins/point_features/point_feature_tracker.hpp>
 #include <wolfpack/problem/problem.hpp>
@@ -19,13 +21,11 @@
 #include <vector>
 
 using namespace wolfpack;
+using wolfpack::test::at;
 
 namespace {
-
 using Estimator = Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dProcessor>,
                           Sensor<"points", PointFeatureSensor, PointFeatureTracker>, CeresBackend>;
-
-TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
 
 // The robot drives along +x at 1 m/s, heading 0. Points at x = 0.25 + 0.5 k, y = ±1 (id 2k, 2k+1),
 // seen when 0 < x_point − x_robot ≤ 4 m (ahead, within range): no point is ever exactly on an edge

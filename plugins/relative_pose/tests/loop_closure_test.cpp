@@ -1,6 +1,8 @@
 // The loop closer in a whole 2D Problem: biased odometry around a circle, a place sensor that
 // recognizes the start, one RelativePose factor per revisit keyframe, and the end-of-loop error
 // with and without the closures; the geometric and spatial gates.
+#include "support/time.hpp"
+
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/plugins/relative_pose/place_loop_closer.hpp>
 #include <wolfpack/problem/problem.hpp>
@@ -18,13 +20,11 @@
 #include <vector>
 
 using namespace wolfpack;
+using wolfpack::test::at;
 
 namespace {
-
 using Estimator = Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dProcessor>,
                           Sensor<"place", PlaceSensor, PlaceLoopCloser>, CeresBackend>;
-
-TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
 
 // A circle of one lap per 50 s at 0.5 m/s (radius 3.98 m), from the origin heading +x.
 constexpr double kPeriod = 50.0, kSpeed = 0.5;
