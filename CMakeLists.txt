@@ -12,6 +12,10 @@ option(WOLFPACK_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(WOLFPACK_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(WOLFPACK_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(WOLFPACK_FIRMWARE_CHECKS "Cross-compile and run the Cortex-M4F checks (needs arm-none-eabi-g++, qemu-system-arm)" ${PROJECT_IS_TOP_LEVEL})
+# OFF keeps, of the tests, only the integration checks (headers alone, the installed package, the
+# examples' runs and tests, the firmware): .ci/setup.sh test builds those in Release and the unit
+# tests once, under the sanitizers, in a second tree.
+option(WOLFPACK_UNIT_TESTS "With WOLFPACK_BUILD_TESTS: build the unit tests (tests/<layer>/, plugins/*/tests/)" ON)
 option(WOLFPACK_CHECK_HEADERS "Compile every public header alone (tests/headers)" ON)
 # Sanitizers for the test targets: address,undefined (CI) or thread (for the multi-threaded parts, later).
 set(WOLFPACK_SANITIZE "" CACHE STRING "Sanitizers for the tests: empty, address, undefined, address,undefined or thread")

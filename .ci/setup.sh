@@ -2,7 +2,8 @@
 # The README's two commands, on a fresh Debian 12 machine, as root (or with sudo), from the repo root:
 #
 #   bash .ci/setup.sh example   # (a) install the Debian packages, configure, build, run the main example
-#   bash .ci/setup.sh test      # (b) the same set-up, then build and run the whole test suite
+#   bash .ci/setup.sh test      # (b) the same set-up, then build and run the whole test suite:
+#                               #     build/ (Release) and build-sanitize/ (the unit tests, ASan + UBSan)
 #
 # Package installation is the README's
 #   apt-get update && apt-get install -y cmake g++ time libeigen3-dev libceres-dev libsuitesparse-dev catch2 \
@@ -12,8 +13,8 @@
 #
 # Environment (all optional): WOLFPACK_BUILD_DIR (default: build), WOLFPACK_JOBS (default: nproc),
 # WOLFPACK_TIMINGS (a file that gets one "<step> <seconds>" line per step; .ci/run reads it),
-# WOLFPACK_TU_TIMES (a file that gets one "<CPU s> <peak MB> <object>" line per compile: CMake's
-# WOLFPACK_TU_TIMES; .ci/run prints the slowest).
+# WOLFPACK_TU_TIMES_DIR (a folder whose release.txt and sanitize.txt get one "<CPU s> <peak MB> <object>"
+# line per compile of each tree: CMake's WOLFPACK_TU_TIMES; .ci/run prints the slowest).
 # .ci/run runs command (b) exactly as the README writes it.
 set -euo pipefail
 
@@ -70,9 +71,27 @@ if [ "$mode" = example ]; then
   timed example.build cmake --build "$build" -j "$jobs" --target "$MAIN_EXAMPLE"
   timed example.run "$build/examples/$MAIN_EXAMPLE"
 else
+  # Two trees, each test compiled once. $build (Release, what users build): the library, the
+  # examples with their tests and runs, the benchmarks, every public header alone, the installed
+  # package, the firmware. $build-sanitize: the unit tests (tests/<layer>/, plugins/*/tests/) under
+  # AddressSanitizer + UndefinedBehaviorSanitizer, asserts on, every Jacobian against numeric and
+  # autodiff. -Og: the compile is the cost (tests/problem/imu_bias_test.cpp under both sanitizers:
+  # 179 s CPU at -O1, 136 s at -Og, 129 s at -O0, whose runs are much slower). -g1: line tables only,
+  # so reports still name file:line, at 0.57x the compile time of -g.
+  tu_times=${WOLFPACK_TU_TIMES_DIR:+$WOLFPACK_TU_TIMES_DIR/release.txt}
   timed test.configure cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DWOLFPACK_BUILD_TESTS=ON \
-    -DWOLFPACK_BUILD_EXAMPLES=ON -DWOLFPACK_BUILD_BENCHMARKS=ON -DWOLFPACK_FIRMWARE_CHECKS=ON \
-    "-DWOLFPACK_TU_TIMES=${WOLFPACK_TU_TIMES:-}"
+    -DWOLFPACK_UNIT_TESTS=OFF -DWOLFPACK_BUILD_EXAMPLES=ON -DWOLFPACK_BUILD_BENCHMARKS=ON \
+    -DWOLFPACK_FIRMWARE_CHECKS=ON "-DWOLFPACK_TU_TIMES=${tu_times}"
   timed test.build cmake --build "$build" -j "$jobs"
   timed test.ctest ctest --test-dir "$build" --output-on-failure -j "$jobs"
+
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+  tu_times=${WOLFPACK_TU_TIMES_DIR:+$WOLFPACK_TU_TIMES_DIR/sanitize.txt}
+  timed unit.configure cmake -S . -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-Og -g1" \
+    -DWOLFPACK_SANITIZE=address,undefined -DWOLFPACK_BUILD_TESTS=ON -DWOLFPACK_UNIT_TESTS=ON \
+    -DWOLFPACK_BUILD_EXAMPLES=OFF -DWOLFPACK_BUILD_BENCHMARKS=OFF -DWOLFPACK_FIRMWARE_CHECKS=OFF \
+    -DWOLFPACK_CHECK_HEADERS=OFF "-DWOLFPACK_TU_TIMES=${tu_times}"
+  timed unit.build cmake --build "$build-sanitize" -j "$jobs"
+  timed unit.ctest ctest --test-dir "$build-sanitize" --output-on-failure -j "$jobs" -LE install
 fi

@@ -10,9 +10,6 @@ if(WOLFPACK_SANITIZE)
   # the wrong address. libceres already relies on (ASan's) malloc being 16-byte aligned in this very
   # process, so the tests do the same and share its Eigen ABI.
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
-  # The Release build checks every Jacobian against autodiff too; here the numeric check is
-  # enough, and the Jet instantiations would be a third of this build (support/jacobian_check_autodiff.hpp).
-  add_compile_definitions(WOLFPACK_TESTS_NUMERIC_JACOBIANS_ONLY=1)
 endif()
 include(${PROJECT_SOURCE_DIR}/cmake/WolfpackTesting.cmake)
 
@@ -45,29 +42,32 @@ if(TARGET wolfpack::ceres)
   wolfpack_test_flags(wolfpack_test_pch_ceres)
 endif()
 
-foreach(area meta lie state params motion io tree problem solver)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
-endforeach()
-
-# Each plugin's own tests (plugins/CMakeLists.txt): plugins/<name>/tests/*.cpp → plugin_<name>_tests.
-get_property(_plugins GLOBAL PROPERTY WOLFPACK_PLUGINS)
-foreach(_plugin IN LISTS _plugins)
-  file(GLOB _plugin_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/${_plugin}/tests/*.cpp)
-  if(_plugin_tests)
-    # Other plugins the tests compose with (plugins/<name>/tests/depends.txt, one name a line).
-    set(_plugin_deps)
-    if(EXISTS ${PROJECT_SOURCE_DIR}/plugins/${_plugin}/tests/depends.txt)
-      file(STRINGS ${PROJECT_SOURCE_DIR}/plugins/${_plugin}/tests/depends.txt _names REGEX "^[a-z0-9_]+$")
-      list(TRANSFORM _names PREPEND wolfpack::plugin_ OUTPUT_VARIABLE _plugin_deps)
+# The unit tests (WOLFPACK_UNIT_TESTS, top-level CMakeLists.txt): the layers', then each plugin's.
+if(WOLFPACK_UNIT_TESTS)
+  foreach(area meta lie state params motion io tree problem solver)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+      add_subdirectory(${area})
     endif()
-    # The shared checker's autodiff half (ceres::Jet) and the JSON readers: the core's optional targets.
-    wolfpack_add_test(plugin_${_plugin}_tests SOURCES ${_plugin_tests}
-                      LIBS wolfpack::plugin_${_plugin} ${_plugin_deps} $<TARGET_NAME_IF_EXISTS:wolfpack::ceres>
-                           $<TARGET_NAME_IF_EXISTS:wolfpack::json>)
-  endif()
-endforeach()
+  endforeach()
+
+  # Each plugin's own tests (plugins/CMakeLists.txt): plugins/<name>/tests/*.cpp → plugin_<name>_tests.
+  get_property(_plugins GLOBAL PROPERTY WOLFPACK_PLUGINS)
+  foreach(_plugin IN LISTS _plugins)
+    file(GLOB _plugin_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/plugins/${_plugin}/tests/*.cpp)
+    if(_plugin_tests)
+      # Other plugins the tests compose with (plugins/<name>/tests/depends.txt, one name a line).
+      set(_plugin_deps)
+      if(EXISTS ${PROJECT_SOURCE_DIR}/plugins/${_plugin}/tests/depends.txt)
+        file(STRINGS ${PROJECT_SOURCE_DIR}/plugins/${_plugin}/tests/depends.txt _names REGEX "^[a-z0-9_]+$")
+        list(TRANSFORM _names PREPEND wolfpack::plugin_ OUTPUT_VARIABLE _plugin_deps)
+      endif()
+      # The shared checker's autodiff half (ceres::Jet) and the JSON readers: the core's optional targets.
+      wolfpack_add_test(plugin_${_plugin}_tests SOURCES ${_plugin_tests}
+                        LIBS wolfpack::plugin_${_plugin} ${_plugin_deps} $<TARGET_NAME_IF_EXISTS:wolfpack::ceres>
+                             $<TARGET_NAME_IF_EXISTS:wolfpack::json>)
+    endif()
+  endforeach()
+endif()
 
 # Infrastructure checks: every public header compiles alone; the installed package works for a consumer.
 if(WOLFPACK_CHECK_HEADERS)

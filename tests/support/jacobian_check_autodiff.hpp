@@ -16,10 +16,6 @@
 //   * Lambdas taking `const SO3d&` (not `const auto&`) compile for the numeric checker only.
 //   * Held double arguments mixed with jets do not compile (Eigen refuses mixed scalars):
 //     wrap them in castLike(x_, held).
-//   * WOLFPACK_TESTS_NUMERIC_JACOBIANS_ONLY (set by tests/CMakeLists.txt in the sanitizer builds
-//     only) compiles the autodiff half of checkJacobianAutodiff/checkJacobianAll out: the Jet
-//     instantiations are a third of those builds' time, and the Release build, which CI runs
-//     first, checks every Jacobian against autodiff already. autodiffJacobian itself stays.
 #pragma once
 
 #include "support/jacobian_check.hpp"
@@ -53,14 +49,9 @@ auto autodiffJacobian(F&& f, const X& x) {
 template <class JA, class F, class X>
 bool checkJacobianAutodiff(const Eigen::MatrixBase<JA>& J_analytic, F&& f, const X& x, JacobianCheckOptions opt = {1e-9},
                            std::source_location loc = std::source_location::current()) {
-#ifdef WOLFPACK_TESTS_NUMERIC_JACOBIANS_ONLY
-  (void)J_analytic, (void)f, (void)x, (void)opt, (void)loc;
-  return true;
-#else
   const auto J_ad = autodiffJacobian(f, x);
   return detail::reportJacobianCheck(compareJacobians(J_analytic, J_ad, opt.tol, "autodiff"), loc,
                                      "checkJacobianAutodiff");
-#endif
 }
 
 /// Both checks: numeric (tolerance opt.tol, step opt.step) and autodiff (tolerance autodiff_tol).
@@ -69,15 +60,10 @@ bool checkJacobianAll(const Eigen::MatrixBase<JA>& J_analytic, F&& f, const X& x
                       double autodiff_tol = 1e-9, std::source_location loc = std::source_location::current()) {
   const bool numeric_ok = detail::reportJacobianCheck(
       compareJacobians(J_analytic, numericJacobian(f, x, opt.step), opt.tol), loc, "checkJacobianAll (numeric)");
-#ifdef WOLFPACK_TESTS_NUMERIC_JACOBIANS_ONLY
-  (void)autodiff_tol;
-  return numeric_ok;
-#else
   const bool autodiff_ok = detail::reportJacobianCheck(
       compareJacobians(J_analytic, autodiffJacobian(f, x), autodiff_tol, "autodiff"), loc,
       "checkJacobianAll (autodiff)");
   return numeric_ok && autodiff_ok;
-#endif
 }
 
 }  // namespace wolfpack::test
