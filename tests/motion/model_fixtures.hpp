@@ -56,6 +56,12 @@ struct Fixture<motion::Imu> {
     return u;
   }
   static Eigen::Matrix<double, 6, 1> calib() { return (Eigen::Matrix<double, 6, 1>() << 0.1, -0.05, 0.2, 0.01, -0.02, 0.015).finished(); }
+  /// At rest and level: the sensor reads gravity's reaction through its mounting, plus the biases.
+  static Eigen::Matrix<double, 6, 1> standstill() {
+    Eigen::Matrix<double, 6, 1> u;
+    u << params<double>().R_b_s.transpose() * Eigen::Vector3d(0, 0, 9.81), Eigen::Vector3d::Zero();
+    return u + calib();
+  }
 };
 
 template <>
@@ -68,6 +74,7 @@ struct Fixture<motion::Odom2d> {
   }
   static Eigen::Vector3d data(Rng& rng) { return uniform<Eigen::Vector3d>(rng, -0.05, 0.05); }
   static Eigen::Matrix<double, 0, 1> calib() { return {}; }
+  static Eigen::Vector3d standstill() { return Eigen::Vector3d::Zero(); }
 };
 
 template <>
@@ -80,6 +87,7 @@ struct Fixture<motion::Odom2dTwist> {
   }
   static Eigen::Vector2d data(Rng& rng) { return Eigen::Vector2d(uniform<Eigen::Vector2d>(rng, 0.1, 1.0)(0), uniform<Eigen::Vector2d>(rng, -1, 1)(0)); }
   static Eigen::Matrix<double, 0, 1> calib() { return {}; }
+  static Eigen::Vector2d standstill() { return Eigen::Vector2d::Zero(); }
 };
 
 template <>
@@ -96,6 +104,7 @@ struct Fixture<motion::Odom3d> {
     return u;
   }
   static Eigen::Matrix<double, 0, 1> calib() { return {}; }
+  static Eigen::Matrix<double, 6, 1> standstill() { return Eigen::Matrix<double, 6, 1>::Zero(); }
 };
 
 template <>
@@ -108,6 +117,7 @@ struct Fixture<motion::DiffDrive> {
   }
   static Eigen::Vector2d data(Rng& rng) { return uniform<Eigen::Vector2d>(rng, 0.05, 0.3); }
   static Eigen::Vector3d calib() { return Eigen::Vector3d(0.098, 0.102, 0.52); }
+  static Eigen::Vector2d standstill() { return Eigen::Vector2d::Zero(); }
 };
 
 /// A model template as a type, for TEMPLATE_LIST_TEST_CASE: its fixture, and pre-integrators of it.

@@ -20,6 +20,12 @@
 // pre-integrator uses it when present, and tests compare it with the generic referenceStep().
 // Optionally `bool inRange(u)`: whether a finite sample is within the sensor's measurement range;
 // the pre-integrator refuses one that is not (Status::kBeyondRange) before integrating it.
+// Optionally `DeltaCov covarianceFloor(dt) const`: a covariance added to each sample's δ (one more
+// noise term of the step, so split and join stay exact), for a model whose input noise cannot span
+// the delta's tangent (a twist or two wheels drive a 3-dim planar delta through 2 inputs: at
+// standstill the lateral direction gets no variance and the motion factor would be singular,
+// cutting the chain). The generic step adds it; a fused step() must too (the tests compare them).
+// A member of that name with another signature is a compile error, not ignored.
 // Optionally `betweenJacobiansTimes(x_i, x_j, T, D, G, G_J_i*, G_J_j*)`: G·J_i and G·J_j for the
 // Jacobians of D = between(x_i, x_j, T), written to exploit their sparsity; the motion factor uses it
 // when present (a dense kDeltaDim × kStateDim product otherwise), and tests compare the two.
@@ -68,6 +74,15 @@ struct ModelTypes {
   using J_state_delta = Eigen::Matrix<S, M::kStateDim, M::kDeltaDim>;
   using J_delta_state = Eigen::Matrix<S, M::kDeltaDim, M::kStateDim>;
 };
+
+/// The optional covariance floor (see above).
+template <class M>
+concept HasCovarianceFloor = requires(const M& m, typename M::Scalar T) {
+  { m.covarianceFloor(T) } -> std::same_as<typename ModelTypes<M>::DeltaCov>;
+};
+/// A model that names covarianceFloor at all (then it must satisfy HasCovarianceFloor).
+template <class M>
+concept NamesCovarianceFloor = requires { &M::covarianceFloor; };
 
 /// The optional fused Jacobian product of between() (see above).
 template <class M>

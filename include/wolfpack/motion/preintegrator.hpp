@@ -105,6 +105,7 @@ void referenceStep(const Model& m, typename Model::Delta& D, typename ModelTypes
   if (Q) {
     const Eigen::Matrix<typename Model::Scalar, Model::kDeltaDim, Model::kDataDim> B = J_D_v * J_v_u;
     *Q = J_D_D * *Q * J_D_D.transpose() + B * m.dataCovariance(u, dt) * B.transpose();
+    if constexpr (HasCovarianceFloor<Model>) *Q += J_D_d * m.covarianceFloor(dt) * J_D_d.transpose();
   }
   if (J) *J = J_D_D * *J + J_D_v * J_v_c;
 }
@@ -150,6 +151,9 @@ class Preintegrator {
   using Model = ModelT<S>;
   static_assert(MotionModel<Model>, "wolfpack::motion::Preintegrator<Model, S>: Model<S> is not a motion model; "
                                     "see the requirements in wolfpack/motion/motion_model.hpp");
+  static_assert(!NamesCovarianceFloor<Model> || HasCovarianceFloor<Model>,
+                "wolfpack::motion::Preintegrator<Model, S>: Model<S>::covarianceFloor must be "
+                "`DeltaCov covarianceFloor(S dt) const` (wolfpack/motion/motion_model.hpp)");
   static_assert(Capacity > 0, "wolfpack::motion::Preintegrator<Model, S, Capacity>: Capacity must be > 0");
   using T_ = ModelTypes<Model>;
   using Data = typename Model::Data;

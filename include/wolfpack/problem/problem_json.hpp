@@ -35,8 +35,8 @@
 //     MotionProcessor    {"model": <model>, "preintegrator": {"max_gap": [s]}, "vote": <vote>,
 //                         "time_tolerance", "reintegration_threshold", "loss": <loss>}
 //       <model>  Odom2d, Odom3d  {"k_disp_to_disp", "k_disp_to_rot", "k_rot_to_rot", "min_disp_var", "min_rot_var"}
-//                Odom2dTwist     {"lin_noise", "ang_noise"}
-//                DiffDrive       {"k_wheel_var", "min_wheel_var"}
+//                Odom2dTwist     {"lin_noise", "ang_noise", "min_var_rate"}
+//                DiffDrive       {"k_wheel_var", "min_wheel_var", "min_var_rate"}
 //                Imu             {"acc_noise", "gyro_noise", "acc_drift", "gyro_drift", "acc_range", "gyro_range", "gravity": [3],
 //                                 "R_b_s": [[3], [3], [3]]}
 //     AbsoluteProcessor  {"time_tolerance", "vote": <vote>, "loss": <loss>, "max_lead"}
@@ -357,11 +357,13 @@ template <class S>
 void readParams(params::Reader& r, TwistNoise<S>& n) {
   n.lin_noise = r.optional("lin_noise", n.lin_noise, params::positive());
   n.ang_noise = r.optional("ang_noise", n.ang_noise, params::positive());
+  n.min_var_rate = r.optional("min_var_rate", n.min_var_rate, params::positive());
 }
 template <class S>
 void readParams(params::Reader& r, WheelNoise<S>& n) {
   n.k_wheel_var = r.optional("k_wheel_var", n.k_wheel_var, params::nonNegative());
   n.min_wheel_var = r.optional("min_wheel_var", n.min_wheel_var, params::positive());
+  n.min_var_rate = r.optional("min_var_rate", n.min_var_rate, params::positive());
 }
 template <class S>
 void readParams(params::Reader& r, ImuParams<S>& p) {

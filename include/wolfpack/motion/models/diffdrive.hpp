@@ -6,7 +6,8 @@
 // self-calibration of odometry model and sensor extrinsics using pre-integration", ECMR 2019).
 //   u = (Δφ_L, Δφ_R) [rad] since the last sample;
 //   v = f(u, c) = (s, θ) = ((r_R Δφ_R + r_L Δφ_L)/2, (r_R Δφ_R − r_L Δφ_L)/b);
-//   δ = arc(s, θ) (PlanarKinematics);  noise per wheel σ² = max(min_wheel_var, k_wheel_var·|Δφ|).
+//   δ = arc(s, θ) (PlanarKinematics);  noise per wheel σ² = max(min_wheel_var, k_wheel_var·|Δφ|), and a
+//   floor of min_var_rate·dt on each axis of each sample's δ (standstill stays invertible).
 //
 // WARNING
 //  * Increments, not rates: dt is not used by f or g.
@@ -28,6 +29,7 @@ template <class S>
 struct WheelNoise {
   S k_wheel_var = S(1e-4);    // [rad²/rad]
   S min_wheel_var = S(1e-8);  // [rad²]
+  S min_var_rate = S(1e-6);   // covariance floor of each sample's δ per second, each axis [m²/s, rad²/s]
 };
 
 template <class S>
@@ -74,6 +76,10 @@ class DiffDrive : public PlanarModelBase<S> {
     typename T_::DataCov Q = T_::DataCov::Zero();
     Q.diagonal() << var(u(0)), var(u(1));
     return Q;
+  }
+  /// Two wheels drive 3 axes: without it a standstill leaves the lateral axis exact.
+  typename T_::DeltaCov covarianceFloor(S dt) const {
+    return typename T_::DeltaCov(T_::DeltaCov::Identity() * (noise_.min_var_rate * dt));
   }
 
  private:

@@ -5,7 +5,8 @@
 //                     δ = u; noise from OdometryNoise (WOLF's displacement-proportional model);
 //   * Odom2dTwist<S>: u = (v, ω) [m/s, rad/s] held over the sample interval (MRCLAM logs these at
 //                     ~70 Hz); δ = arc(v dt, ω dt), exact for constant (v, ω); noise densities
-//                     σ_v [m/s/√Hz], σ_ω [rad/s/√Hz] (variance σ²/dt per sample).
+//                     σ_v [m/s/√Hz], σ_ω [rad/s/√Hz] (variance σ²/dt per sample), and a floor of
+//                     min_var_rate·dt on each axis of each sample's δ (standstill stays invertible).
 // Both use PlanarKinematics for ∘, ⊞ and ⊟.
 //
 // Minimal use:
@@ -97,8 +98,9 @@ class Odom2d : public PlanarModelBase<S> {
 
 template <class S>
 struct TwistNoise {
-  S lin_noise = S(0.05);  // σ_v [m/s/√Hz]
-  S ang_noise = S(0.05);  // σ_ω [rad/s/√Hz]
+  S lin_noise = S(0.05);     // σ_v [m/s/√Hz]
+  S ang_noise = S(0.05);     // σ_ω [rad/s/√Hz]
+  S min_var_rate = S(1e-6);  // covariance floor of each sample's δ per second, each axis [m²/s, rad²/s]
 };
 
 template <class S>
@@ -136,6 +138,10 @@ class Odom2dTwist : public PlanarModelBase<S> {
     typename T_::DataCov Q = T_::DataCov::Zero();
     Q.diagonal() << noise_.lin_noise * noise_.lin_noise / dt, noise_.ang_noise * noise_.ang_noise / dt;
     return Q;
+  }
+  /// (v, ω) drive 3 axes through 2 inputs: without it a standstill leaves the lateral axis exact.
+  typename T_::DeltaCov covarianceFloor(S dt) const {
+    return typename T_::DeltaCov(T_::DeltaCov::Identity() * (noise_.min_var_rate * dt));
   }
 
  private:
