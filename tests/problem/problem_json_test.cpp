@@ -483,11 +483,15 @@ TEST_CASE("problem json: every motion model's parameters") {
         }) == "[wolfpack.param.range] /model/R_b_s: must be a rotation matrix (R^T R = I to 1e-6, det R > 0), got "
               "[[2,0,0],[0,1,0],[0,0,1]]");
 
-  params::Reader twist(params::parse(R"({"model": {"lin_noise": 0.1, "ang_noise": 0.2}})"));
+  params::Reader twist(params::parse(R"({"model": {"lin_noise": 0.1, "ang_noise": 0.2, "min_var_rate": 3e-6}})"));
   const Odom2dTwistProcessor::Params tp = twist.as<Odom2dTwistProcessor::Params>();
   twist.finish();
   CHECK(tp.model.noise().lin_noise == 0.1);
   CHECK(tp.model.noise().ang_noise == 0.2);
+  CHECK(tp.model.noise().min_var_rate == 3e-6);
+  // A zero floor would make a standstill's motion factor singular again.
+  CHECK_THROWS_WITH(params::Reader(params::parse(R"({"model": {"min_var_rate": 0}})")).as<Odom2dTwistProcessor::Params>(),
+                    Catch::Contains("/model/min_var_rate"));
 
   params::Reader odom3d(params::parse(R"({"model": {"k_disp_to_disp": 0.3}})"));
   const Odom3dProcessor::Params op = odom3d.as<Odom3dProcessor::Params>();
@@ -495,11 +499,12 @@ TEST_CASE("problem json: every motion model's parameters") {
   CHECK(op.model.noise().k_disp_to_disp == 0.3);
   CHECK(op.model.noise().k_rot_to_rot == motion::OdometryNoise<double>{}.k_rot_to_rot);
 
-  params::Reader wheels(params::parse(R"({"model": {"k_wheel_var": 2e-4, "min_wheel_var": 1e-9}})"));
+  params::Reader wheels(params::parse(R"({"model": {"k_wheel_var": 2e-4, "min_wheel_var": 1e-9, "min_var_rate": 4e-6}})"));
   const DiffDriveProcessor::Params wp = wheels.as<DiffDriveProcessor::Params>();
   wheels.finish();
   CHECK(wp.model.noise().k_wheel_var == 2e-4);
   CHECK(wp.model.noise().min_wheel_var == 1e-9);
+  CHECK(wp.model.noise().min_var_rate == 4e-6);
 }
 
 TEST_CASE("problem json: loadProblemParams reads a file and finishes") {
@@ -519,6 +524,32 @@ TEST_CASE("problem json: loadProblemParams reads a file and finishes") {
   CHECK(errorText([&] { static_cast<void>(loadProblemParams<Estimator>(path.string())); }) ==
         "[wolfpack.param.unknown_key] /sensors/fix/procesors: unknown key, did you mean \"processors\"?");
   std::filesystem::remove(path);
+}
+
+TEST_CASE("problem json: solver settings that would make every solve fail or do nothing are refused") {
+  const auto solverError = [](const char* json) {
+    return errorText([&] { static_cast<void>(params::Reader(params::parse(json)).as<ceres_backend::BackendParams>()); });
+  };
+  CHECK(solverError(R"({"function_tolerance": 1.5})") ==
+        "[wolfpack.param.range] /function_tolerance: must be in [0.0, 0.1], got 1.5");
+  CHECK(solverError(R"({"gradient_tolerance": -1})") ==
+        "[wolfpack.param.range] /gradient_tolerance: must be in [0.0, 0.1], got -1");
+  CHECK(solverError(R"({"max_solver_time": 1e-300})") ==
+        "[wolfpack.param.range] /max_solver_time: must be in [0.0001, 1000000000.0], got 1e-300");
+  CHECK(solverError(R"({"initial_trust_region_radius": 1e-40})") ==
+        "[wolfpack.param.range] /initial_trust_region_radius: must be in [0.0001, 1e+16], got 1e-40");
+  CHECK(solverError(R"({"num_threads": 1000000000})") ==
+        "[wolfpack.param.range] /num_threads: must be in [1, 256], got 1000000000");
+  CHECK(solverError(R"({"max_iterations": 0})") == "[wolfpack.param.range] /max_iterations: must be in [1, 1000000], got 0");
+
+  // Through the API, Ceres' own option check: an error where the back-end is made, naming the option.
+  ceres_backend::BackendParams p;
+  p.initial_trust_region_radius = 1e-40;  // below Ceres' min_trust_region_radius (1e-32)
+  CHECK_THROWS_WITH(ceres_backend::EngineCore(p), Catch::Contains("BackendParams that Ceres refuses") &&
+                                                      Catch::Contains("initial_trust_region_radius"));
+  p = {};
+  p.max_iterations = -1;
+  CHECK_THROWS_WITH(ceres_backend::EngineCore(p), Catch::Contains("max_num_iterations"));
 }
 
 }  // namespace wolfpack::test

@@ -8,6 +8,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <unordered_map>
 
@@ -43,6 +45,30 @@ namespace {
   return ::ceres::SPARSE_NORMAL_CHOLESKY;  // not reached: the switch names every enumerator (-Wswitch)
 }
 
+// Ceres' options from ours, checked once: options Ceres refuses would fail every solve, silently
+// (its Solve() returns the reason in a summary), so they are an error where the back-end is made.
+::ceres::Solver::Options solverOptions(const BackendParams& p) {
+  ::ceres::Solver::Options o;
+  o.max_num_iterations = p.max_iterations;
+  o.function_tolerance = p.function_tolerance;
+  o.gradient_tolerance = p.gradient_tolerance;
+  o.parameter_tolerance = p.parameter_tolerance;
+  o.max_solver_time_in_seconds = p.max_solver_time;
+  o.num_threads = p.num_threads;
+  o.linear_solver_type = linearSolver(p.linear_solver);
+  o.trust_region_strategy_type = p.trust_region == TrustRegion::kDogleg ? ::ceres::DOGLEG : ::ceres::LEVENBERG_MARQUARDT;
+  o.initial_trust_region_radius = p.initial_trust_region_radius;
+  o.max_trust_region_radius = std::max(o.max_trust_region_radius, o.initial_trust_region_radius);
+  o.sparse_linear_algebra_library_type = ::ceres::SUITE_SPARSE;
+  o.logging_type = ::ceres::SILENT;
+  o.check_gradients = p.check_gradients;
+  std::string why;
+  if (!o.IsValid(&why)) {
+    throw std::invalid_argument("wolfpack::ceres_backend: BackendParams that Ceres refuses (every solve would fail): " + why);
+  }
+  return o;
+}
+
 ::ceres::Problem::Options problemOptions() {
   ::ceres::Problem::Options o;
   o.enable_fast_removal = true;
@@ -58,7 +84,7 @@ struct MirrorBlock {
 }  // namespace
 
 struct EngineCore::Impl {
-  explicit Impl(const BackendParams& p) : params(p), problem(problemOptions()) {}
+  explicit Impl(const BackendParams& p) : params(p), options(solverOptions(p)), problem(problemOptions()) {}
 
   // Applies the operations to the mirror and solves (the caller's thread, or the solver thread).
   SolveResults applyAndSolve(std::vector<Op> ops) {
@@ -67,24 +93,9 @@ struct EngineCore::Impl {
     r.report.blocks = mirror.size();
     r.report.residuals = static_cast<std::size_t>(problem.NumResidualBlocks());
     if (problem.NumResidualBlocks() > 0) {
-      ::ceres::Solver::Options o;
-      o.max_num_iterations = params.max_iterations;
-      o.function_tolerance = params.function_tolerance;
-      o.gradient_tolerance = params.gradient_tolerance;
-      o.parameter_tolerance = params.parameter_tolerance;
-      o.max_solver_time_in_seconds = params.max_solver_time;
-      o.num_threads = params.num_threads;
-      o.linear_solver_type = linearSolver(params.linear_solver);
-      o.trust_region_strategy_type =
-          params.trust_region == TrustRegion::kDogleg ? ::ceres::DOGLEG : ::ceres::LEVENBERG_MARQUARDT;
-      o.initial_trust_region_radius = params.initial_trust_region_radius;
-      o.max_trust_region_radius = std::max(o.max_trust_region_radius, o.initial_trust_region_radius);
-      o.sparse_linear_algebra_library_type = ::ceres::SUITE_SPARSE;
-      o.logging_type = ::ceres::SILENT;
-      o.check_gradients = params.check_gradients;
       ::ceres::Solver::Summary summary;
       const auto t0 = std::chrono::steady_clock::now();
-      ::ceres::Solve(o, &problem, &summary);
+      ::ceres::Solve(options, &problem, &summary);
       r.report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       r.report.solved = summary.IsSolutionUsable();
       r.report.iterations = static_cast<int>(summary.iterations.size());
@@ -175,6 +186,7 @@ struct EngineCore::Impl {
   }
 
   BackendParams params;
+  ::ceres::Solver::Options options;
   ::ceres::Problem problem;                                                    // the mirror's solver
   std::unordered_map<std::uint64_t, MirrorBlock> mirror;                      // solver side
   std::unordered_map<tree::NodeRef, ::ceres::ResidualBlockId, RefHash> residuals;  // solver side

@@ -213,7 +213,9 @@ class Engine {
 
   // Copies the solver's values into the tree blocks that still carry the serial they were solved under.
   void writeBack(TreeT& tree, const SolveResults& r) {
-    for (const auto& [serial, values] : r.values) {
+    for (const auto& solved : r.values) {  // not a structured binding: clang 14 cannot capture one
+      const std::uint64_t serial = solved.first;
+      const auto& values = solved.second;
       auto it = live_.find(serial);
       if (it == live_.end()) continue;
       const auto [owner, key] = it->second;
