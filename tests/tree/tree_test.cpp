@@ -6,7 +6,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <deque>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -93,6 +96,56 @@ TEST_CASE("tree: removing a frame removes its captures, features, factors and th
   }
   CHECK(removed_blocks == 2 + 2 + 2 + 1 + 1);  // f0 P,O · f1 P,O · f2 P,O · extrinsic · landmark
   CHECK(removed_factors == 3);
+}
+
+TEST_CASE("tree: a change log nobody drains stays the size of the live content, and still mirrors the tree") {
+  Tree t;
+  std::deque<tree::Handle<Tree::FrameT>> window{t.addFrame(at(0))};
+  std::set<std::uint64_t> mirror_blocks;  // a back-end that drains once, half-way
+  std::vector<NodeRef> mirror_factors;
+  const auto drain = [&] {
+    for (const tree::Event& e : t.takeEvents()) {
+      using Type = tree::Event::Type;
+      if (e.type == Type::kBlockAdded) CHECK(mirror_blocks.insert(e.serial).second);
+      if (e.type == Type::kBlockRemoved) CHECK(mirror_blocks.erase(e.serial) == 1);
+      if (e.type == Type::kFactorAdded) mirror_factors.push_back(e.node);
+      if (e.type == Type::kFactorRemoved) {
+        const auto it = std::find(mirror_factors.begin(), mirror_factors.end(), e.node);
+        REQUIRE(it != mirror_factors.end());
+        mirror_factors.erase(it);
+      }
+      if (e.type == Type::kBlockFixed) CHECK(mirror_blocks.count(e.serial) == 1);
+    }
+  };
+  std::size_t longest = 0, longest_after_drain = 0, mirrored = 0;
+  for (int k = 1; k <= 2000; ++k) {
+    const auto f = t.addFrame(at(k));
+    addBetween(t, window.back(), f);
+    window.push_back(f);
+    if (window.size() > 10) {
+      REQUIRE(t.remove(Tree::ref(window.front())));
+      window.pop_front();
+    }
+    t.setFixed(Tree::ref(window.front()), 0, true);  // the oldest's P, every keyframe: one change, not 2000
+    std::size_t& longest_now = k <= 1000 ? longest : longest_after_drain;
+    longest_now = std::max(longest_now, t.events().size());
+    if (k == 1000) {
+      drain();
+      mirrored = mirror_blocks.size() + mirror_factors.size();
+    }
+  }
+  // Undrained: at most 11 frames (22 blocks) and 10 factors live between two removals, plus one
+  // fixed flag. After a drain, also the removals of what the mirror then had (once each).
+  CHECK(longest <= 33);
+  CHECK(mirrored == 29);
+  CHECK(longest_after_drain <= 33 + mirrored);
+  drain();
+  std::set<std::uint64_t> live;
+  for (const auto& f : window)
+    for (std::size_t key = 0; key < 2; ++key) live.insert(t.serialOf(Tree::ref(f), key));
+  CHECK(mirror_blocks == live);
+  CHECK(mirror_factors.size() == t.factors<treefx::Between>().size());
+  CHECK(t.check().ok());
 }
 
 TEST_CASE("tree: with pruning, removing the last factor climbs through empty parents") {

@@ -10,7 +10,10 @@
 // node's "constrained by" back-link. addFactor<S>() resolves each place of F (FrameBlock,
 // CaptureBlock, SensorBlock, LandmarkBlock; factor/factor.hpp) to its block once, activating it.
 // A block is active while some factor uses it; only active blocks appear in the change log
-// (`events()`), which a back-end drains to mirror the tree incrementally.
+// (`events()`), which a back-end drains to mirror the tree incrementally. The log holds only what a
+// mirror has not seen: an add still in it cancels with its removal, and a block change already in it
+// (or the block's pending add, which reads the block as it is then) is not repeated, so a tree that
+// is never drained keeps a log the size of its live content, not of its history.
 //
 // Minimal use (the Problem does this for its processors):
 //   tree::Tree<C> tree;
@@ -309,7 +312,7 @@ class Tree {
       change(block);
       s = serial;
     });
-    if (s != 0) events_.push_back({what, s, owner, static_cast<std::uint16_t>(key)});
+    if (s != 0 && !pendingFor(s, what)) events_.push_back({what, s, owner, static_cast<std::uint16_t>(key)});
   }
   void setFixed(NodeRef owner, std::size_t key, bool fixed) {
     setBlock(owner, key, [&](auto& b) { b.setFixed(fixed); }, Event::Type::kBlockFixed);
@@ -547,13 +550,14 @@ class Tree {
       for (std::size_t p = 0; p < FactorT<F>::kPlaces; ++p) {
         visitBlockSlot(n->owner[p], n->key[p], [&](auto&, std::uint32_t& uses, std::uint64_t& serial) {
           if (--uses == 0) {
-            events_.push_back({Event::Type::kBlockRemoved, serial, n->owner[p], static_cast<std::uint16_t>(n->key[p])});
+            if (!cancelPendingBlock(serial))
+              events_.push_back({Event::Type::kBlockRemoved, serial, n->owner[p], static_cast<std::uint16_t>(n->key[p])});
             serial = 0;
           }
         });
         withConstrainedBy(n->owner[p], [&](std::vector<NodeRef>& by) { detail::eraseRef(by, r); });
       }
-      events_.push_back({Event::Type::kFactorRemoved, 0, r, 0});
+      if (!cancelPendingFactor(r)) events_.push_back({Event::Type::kFactorRemoved, 0, r, 0});
       factors<F>().erase(r.template as<FactorT<F>>());
     });
     if (!found) return false;
@@ -624,6 +628,39 @@ class Tree {
       landmarks<L>().erase(r.template as<LandmarkT<L>>());
     });
     return found;
+  }
+
+  // --- keeping the change log to what a mirror has not seen (the header's comment) ----------
+  // Whether the log already holds block `serial`'s add or a `what` change of it (searched from the
+  // newest: a block's events all follow its add).
+  bool pendingFor(std::uint64_t serial, Event::Type what) const {
+    for (auto it = events_.rbegin(); it != events_.rend(); ++it) {
+      if (it->serial != serial) continue;
+      if (it->type == what || it->type == Event::Type::kBlockAdded) return true;
+    }
+    return false;
+  }
+  // A block going inactive: every event of it still in the log goes; true when one was its add (the
+  // mirror never had it), false when the mirror has it and must hear of the removal.
+  bool cancelPendingBlock(std::uint64_t serial) {
+    bool added = false;
+    events_.erase(std::remove_if(events_.begin(), events_.end(),
+                                 [&](const Event& e) {
+                                   if (e.serial != serial) return false;
+                                   added = added || e.type == Event::Type::kBlockAdded;
+                                   return true;
+                                 }),
+                  events_.end());
+    return added;
+  }
+  // A factor going: when its add is still in the log, the add goes (true).
+  bool cancelPendingFactor(NodeRef r) {
+    for (auto it = events_.rbegin(); it != events_.rend(); ++it) {
+      if (it->type != Event::Type::kFactorAdded || it->node != r) continue;
+      events_.erase(std::next(it).base());
+      return true;
+    }
+    return false;
   }
 
   Pool<FrameT> frames_;
