@@ -24,7 +24,7 @@ endforeach()
 
 # The whole Problem with the test plugins and the Ceres back-end.
 if(TARGET wolfpack::ceres)
-  wolfpack_add_test(problem_solve_tests SOURCES problem_test.cpp imu_bias_test.cpp
+  wolfpack_add_test(problem_solve_tests SOURCES problem_test.cpp imu_bias_test.cpp faults_test.cpp
                     LIBS wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_range_bearing wolfpack::plugin_absolute
                          wolfpack::plugin_imu)
 endif()
