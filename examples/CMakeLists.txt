@@ -37,6 +37,11 @@ if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
   target_link_libraries(imu_gnss PRIVATE imu_gnss_estimator)
   target_compile_definitions(imu_gnss PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   wolfpack_warnings(imu_gnss)
+  # The soak (issue 14): hours of 1 kHz IMU + 10 Hz fixes, memory and solve times every minute.
+  add_executable(imu_gnss_soak imu_gnss/imu_gnss_soak.cpp)
+  target_link_libraries(imu_gnss_soak PRIVATE imu_gnss_estimator)
+  target_compile_definitions(imu_gnss_soak PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  wolfpack_warnings(imu_gnss_soak)
 endif()
 if(TARGET imu_gnss AND WOLFPACK_BUILD_TESTS)
   find_package(Catch2 2.13 REQUIRED)  # its imported targets are per directory
@@ -44,6 +49,8 @@ if(TARGET imu_gnss AND WOLFPACK_BUILD_TESTS)
                     LIBS imu_gnss_estimator wolfpack::ceres)
   target_compile_definitions(example_imu_gnss_tests PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   add_test(NAME "examples: imu_gnss runs its simulated default" COMMAND imu_gnss --quiet)
+  add_test(NAME "examples: imu_gnss_soak, 2 min of 1 kHz IMU + 10 Hz fixes: memory flat, every solve succeeds"
+           COMMAND imu_gnss_soak --seconds 120)
   # Inputs that ran to exit 0 without a word, or hung (issue 14): each must name what is wrong.
   set(_bad ${CMAKE_CURRENT_SOURCE_DIR}/imu_gnss/testdata)
   add_test(NAME "examples: imu_gnss refuses fixes that all lie outside the IMU's span"

@@ -187,7 +187,15 @@ int main(int argc, char** argv) try {
   }
   std::printf("imu_gnss: %s; parameters %s; first frame from the %s\n", in.name.c_str(), cli.params.c_str(),
               in.initial ? "data (rover.hpp)" : opt.init_from_truth ? "ground truth" : "parameters");
-  const ig::Report r = ig::run(in, ig::loadParams(cli.params), opt);
+  const ig::Estimator::Params params = ig::loadParams(cli.params);
+  if (in.imu_noise) {  // the data's own figures, each key the parameters name taking precedence
+    std::vector<std::string> keys;
+    in.imu_noise = ig::imuModel(cli.params, *in.imu_noise, &keys);
+    std::string named;
+    for (const std::string& k : keys) named += (named.empty() ? "" : ", ") + k;
+    std::printf("  IMU model: the data's figures%s%s\n", keys.empty() ? "" : ", from the parameters: ", named.c_str());
+  }
+  const ig::Report r = ig::run(in, params, opt);
   if (show_progress) std::fprintf(stderr, "\r        \r");
   summary(in, r, cli);
   if (!in.fixes.empty() && r.fixes == 0) {  // e.g. µs stamps read as ns: a run of dead reckoning, not a result

@@ -45,6 +45,7 @@
 #include <iosfwd>
 #include <map>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -80,8 +81,28 @@ struct FixSynthesis {
 /// Fixes of an antenna at `s.lever`, at the truth's stamps closest to `s.rate_hz`, with white noise.
 std::vector<io::PositionFix> synthesizeFixes(const std::vector<io::EurocState>& truth, const FixSynthesis& s);
 
-/// `seconds` of flight at 200 Hz: IMU at the densities of `noise` with biases that random-walk at
-/// them, the truth at every sample, and the fixes of `fixes`. Deterministic for a given seed.
+/// The simulated flight as a stream (a figure of eight with climbs, yaw sweeps, roll and pitch,
+/// periodic, so it runs for any time): next() is the IMU sample at the next stamp, k / rate_hz for
+/// k = 1, 2, …, at the densities of `noise`, with biases that random-walk at them; truth() is the
+/// state and biases at the last stamp (at t = 0 before the first). Deterministic for a given seed.
+class FlightSimulator {
+ public:
+  FlightSimulator(double rate_hz, std::uint32_t seed, const motion::ImuParams<double>& noise = {});
+  ImuSample next();
+  const io::EurocState& truth() const { return truth_; }
+
+ private:
+  std::int64_t period_ns_, k_ = 0;
+  double dt_;
+  motion::ImuParams<double> noise_;
+  std::mt19937 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  Eigen::Vector3d b_a_{0.05, -0.08, 0.10}, b_g_{0.003, -0.002, 0.004};
+  io::EurocState truth_;
+};
+
+/// `seconds` of flight at 200 Hz (FlightSimulator): the IMU, the truth at every sample, and the
+/// fixes of `fixes`. Deterministic for a given seed.
 Inputs simulatedFlight(double seconds = 60.0, const FixSynthesis& fixes = {}, std::uint32_t seed = 1,
                        const motion::ImuParams<double>& noise = {});
 
@@ -183,11 +204,39 @@ void initializeFromTruth(Estimator::Params& params, const io::EurocState& x);
 /// Every sample through the estimator in time order, one solve per new keyframe (see the top).
 Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt = {});
 
+// --- the soak: a long run, streamed, with memory and latency over time ----------------------------
+struct SoakOptions {
+  double seconds = 3600;      // of data
+  double imu_rate_hz = 1000;  // FlightSimulator's
+  double fix_rate_hz = 10;    // fixes on IMU stamps, at `lever`, white noise `fix_sigma` per axis
+  double fix_sigma = 0.2;     // [m]
+  Eigen::Vector3d lever = Eigen::Vector3d(0.12, -0.08, 0.10);
+  std::uint32_t seed = 1;
+};
+/// One minute of data: the process' resident memory at its end, the keyframes so far, the solve time
+/// of each keyframe made in it, and the newest keyframe's position error at its end.
+struct SoakMinute {
+  double t_s = 0, rss_mb = 0, error_m = 0;
+  std::size_t keyframes = 0, failed_solves = 0;
+  Quantiles solve_ms;
+};
+/// Streams opt.seconds of FlightSimulator data (no sample is stored: memory is the estimator's) through
+/// the estimator, one solve per keyframe, calling `minute` at the end of every minute of data (and of
+/// the run) and returning every minute's figures.
+std::vector<SoakMinute> soak(Estimator::Params params, const SoakOptions& opt,
+                             const std::function<void(const SoakMinute&)>& minute = {});
+
 /// The trajectory of a report in TUM format (keyframes as they left the window).
 std::vector<io::TumPose> tumOf(const Report& r);
 
 /// The parameters from a JSON file (problem_json.hpp: errors name the JSON path).
 Estimator::Params loadParams(const std::string& path);
+/// The IMU model of a run on recorded or simulated data: the data's own figures (`dataset`:
+/// sensor.yaml, the simulation's), each key that the parameters' sensors/imu/processors/
+/// imu_preintegrator/model names replacing its figure (those keys are appended to `from_params`).
+/// Call it after loadParams(path), which has checked the file.
+motion::ImuParams<double> imuModel(const std::string& params_path, motion::ImuParams<double> dataset,
+                                   std::vector<std::string>* from_params = nullptr);
 /// The estimator's tree as tree_io.hpp prints it (depth 4, states, constrained-by), and as DOT.
 void printTree(std::ostream& os, const Estimator& est);
 void writeDot(std::ostream& os, const Estimator& est);

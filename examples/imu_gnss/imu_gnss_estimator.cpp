@@ -11,11 +11,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numeric>
 #include <ostream>
 #include <random>
 #include <sstream>
 #include <stdexcept>
+
+#include <unistd.h>  // sysconf
 
 namespace wolfpack::examples::imu_gnss {
 std::vector<io::PositionFix> synthesizeFixes(const std::vector<io::EurocState>& truth, const FixSynthesis& s) {
@@ -66,6 +70,29 @@ inline Eigen::Vector3d bodyRate(double t) {  // ω_b = Log(R(t−h)ᵀ R(t+h)) /
 }
 }  // namespace detail
 
+FlightSimulator::FlightSimulator(double rate_hz, std::uint32_t seed, const motion::ImuParams<double>& noise)
+    : period_ns_(std::llround(1e9 / rate_hz)), dt_(1.0 / rate_hz), noise_(noise), rng_(seed) {
+  const detail::Kinematics x = detail::flight(0.0);
+  truth_ = {TimeStamp{}, x.p, x.q, x.v, b_g_, b_a_};
+}
+
+ImuSample FlightSimulator::next() {
+  auto white = [&] { return Eigen::Vector3d(normal_(rng_), normal_(rng_), normal_(rng_)); };
+  const TimeStamp t = TimeStamp::fromNanoseconds(++k_ * period_ns_);
+  const double dt = dt_;
+  const detail::Kinematics x = detail::flight(t.seconds());
+  truth_ = {t, x.p, x.q, x.v, b_g_, b_a_};
+  // The sample at t stands for (t − dt, t]: the kinematics at the interval's middle.
+  const double tm = t.seconds() - dt / 2;
+  const detail::Kinematics m = detail::flight(tm);
+  ImuSample s{t, {}};
+  s.u.head<3>() = m.q.conjugate() * (m.a - noise_.gravity) + b_a_ + noise_.acc_noise / std::sqrt(dt) * white();
+  s.u.tail<3>() = detail::bodyRate(tm) + b_g_ + noise_.gyro_noise / std::sqrt(dt) * white();
+  b_a_ += noise_.acc_drift * std::sqrt(dt) * white();
+  b_g_ += noise_.gyro_drift * std::sqrt(dt) * white();
+  return s;
+}
+
 Inputs simulatedFlight(double seconds, const FixSynthesis& fixes, std::uint32_t seed,
                        const motion::ImuParams<double>& noise) {
   constexpr double kRate = 200.0;
@@ -73,26 +100,12 @@ Inputs simulatedFlight(double seconds, const FixSynthesis& fixes, std::uint32_t 
   in.name = "simulated flight";
   in.lever = fixes.lever;
   in.imu_noise = noise;
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> n(0.0, 1.0);
-  auto white = [&] { return Eigen::Vector3d(n(rng), n(rng), n(rng)); };
-  Eigen::Vector3d b_a(0.05, -0.08, 0.10), b_g(0.003, -0.002, 0.004);
-  const double dt = 1.0 / kRate;
+  FlightSimulator sim(kRate, seed, noise);
+  in.truth.push_back(sim.truth());
   const auto count = static_cast<std::int64_t>(seconds * kRate);
-  for (std::int64_t k = 0; k <= count; ++k) {
-    const TimeStamp t = TimeStamp::fromNanoseconds(k * 5'000'000);
-    const detail::Kinematics x = detail::flight(t.seconds());
-    in.truth.push_back({t, x.p, x.q, x.v, b_g, b_a});
-    if (k == 0) continue;
-    // The sample at t stands for (t − dt, t]: the kinematics at the interval's middle.
-    const double tm = t.seconds() - dt / 2;
-    const detail::Kinematics m = detail::flight(tm);
-    ImuSample s{t, {}};
-    s.u.head<3>() = m.q.conjugate() * (m.a - noise.gravity) + b_a + noise.acc_noise / std::sqrt(dt) * white();
-    s.u.tail<3>() = detail::bodyRate(tm) + b_g + noise.gyro_noise / std::sqrt(dt) * white();
-    in.imu.push_back(s);
-    b_a += noise.acc_drift * std::sqrt(dt) * white();
-    b_g += noise.gyro_drift * std::sqrt(dt) * white();
+  for (std::int64_t k = 1; k <= count; ++k) {
+    in.imu.push_back(sim.next());
+    in.truth.push_back(sim.truth());
   }
   in.fixes = synthesizeFixes(in.truth, fixes);
   return in;
@@ -308,6 +321,63 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
   return r;
 }
 
+namespace detail {
+double residentMegabytes() {  // /proc/self/statm: size, resident (pages)
+  std::ifstream statm("/proc/self/statm");
+  long size = 0, resident = 0;
+  statm >> size >> resident;
+  return static_cast<double>(resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+}  // namespace detail
+
+std::vector<SoakMinute> soak(Estimator::Params params, const SoakOptions& opt,
+                             const std::function<void(const SoakMinute&)>& minute) {
+  using Clock = std::chrono::steady_clock;
+  const motion::ImuParams<double> noise;  // the simulation's densities, which the parameters' model keeps
+  FlightSimulator sim(opt.imu_rate_hz, opt.seed, noise);
+  ImuSample s = sim.next();
+  initializeFromTruth(params, sim.truth());
+  Estimator est(params);
+  std::mt19937 rng(opt.seed + 1);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const auto fix_every = std::max<std::int64_t>(1, std::llround(opt.imu_rate_hz / opt.fix_rate_hz));
+  const auto samples = static_cast<std::int64_t>(opt.seconds * opt.imu_rate_hz);
+  const auto per_minute = static_cast<std::int64_t>(60 * opt.imu_rate_hz);
+  std::vector<SoakMinute> minutes;
+  std::vector<double> solve_ms;
+  solve_ms.reserve(1024);
+  SoakMinute m;
+  std::size_t made = 0;
+  for (std::int64_t k = 1; k <= samples; ++k, s = sim.next()) {
+    static_cast<void>(est.process<"imu">(s.t, s.u));
+    if (k % fix_every == 0) {
+      const io::EurocState& x = sim.truth();
+      const Eigen::Vector3d z = x.p + x.q * opt.lever + opt.fix_sigma * Eigen::Vector3d(n(rng), n(rng), n(rng));
+      static_cast<void>(est.process<"gnss">(s.t, GnssFix{z, Eigen::Matrix3d::Identity() * (opt.fix_sigma * opt.fix_sigma)}));
+    }
+    if (est.keyframesMade() != made) {
+      made = est.keyframesMade();
+      const auto t0 = Clock::now();
+      const SolveReport r = est.solve();
+      solve_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+      if (!r.solved && r.residuals > 0) ++m.failed_solves;
+      const auto& last = *est.tree().frame(est.tree().lastFrame());
+      if (last.t == s.t) m.error_m = (detail::readFrame(est, est.tree().lastFrame()).p - sim.truth().p).norm();
+    }
+    if (k % per_minute == 0 || k == samples) {
+      m.t_s = s.t.seconds();
+      m.rss_mb = detail::residentMegabytes();
+      m.keyframes = made;
+      m.solve_ms = quantiles(solve_ms);
+      minutes.push_back(m);
+      if (minute) minute(m);
+      solve_ms.clear();
+      m = SoakMinute{};
+    }
+  }
+  return minutes;
+}
+
 std::vector<io::TumPose> tumOf(const Report& r) {
   std::vector<io::TumPose> poses;
   for (const auto& [ns, e] : r.trajectory) {
@@ -319,6 +389,20 @@ std::vector<io::TumPose> tumOf(const Report& r) {
 }
 
 Estimator::Params loadParams(const std::string& path) { return loadProblemParams<Estimator>(path); }
+
+motion::ImuParams<double> imuModel(const std::string& params_path, motion::ImuParams<double> dataset,
+                                   std::vector<std::string>* from_params) {
+  std::ifstream file(params_path);
+  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const nlohmann::json doc = params::parse(text, params_path);
+  const nlohmann::json::json_pointer at("/sensors/imu/processors/imu_preintegrator/model");
+  if (!doc.contains(at)) return dataset;
+  params::Reader model(doc.at(at));
+  readParams(model, dataset);  // motion::readParams (problem_json.hpp): each key it names, over the data's figure
+  if (from_params)
+    for (const auto& item : doc.at(at).items()) from_params->push_back(item.key());
+  return dataset;
+}
 
 void printTree(std::ostream& os, const Estimator& est) {
   tree::print(os, est.tree(), {.depth = 4, .states = true, .constrained_by = true});

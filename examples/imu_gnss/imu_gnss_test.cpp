@@ -4,12 +4,13 @@
 // m, seed 42) clean, with 5 % gross outliers, and with a 20 s outage plus bad data.
 #include "imu_gnss.hpp"
 #include "support/data.hpp"
-
+#include "support/temp_files.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 using namespace wolfpack;
 namespace ig = wolfpack::examples::imu_gnss;
@@ -125,4 +126,32 @@ TEST_CASE("imu_gnss: EuRoC V1_01 through a 20 s outage, with bad data counted", 
   // All but the dropped samples reached process(): k = 1…19, 6000…6019, 12000…12019, 18000…18019
   // and 24000…24299 (the 0.1 s gap at 120 s lies inside the 1.5 s one).
   CHECK(r.imu_samples == in.imu.size() - 19 - 3 * 20 - 300);
+}
+
+TEST_CASE("imu_gnss: the IMU model keys the parameters name replace the data's figures, the others stay",
+          "[example][imu_gnss]") {
+  std::string text = test::readAll(WOLFPACK_EXAMPLES_DIR "/imu_gnss/imu_gnss.json");
+  const std::string proc = R"("imu_preintegrator": {)";
+  const auto at = text.find(proc);
+  REQUIRE(at != std::string::npos);
+  text.insert(at + proc.size(), R"("model": {"acc_noise": 0.5, "gyro_drift": 2e-5}, )");
+  const std::string path = test::writeTemp("wolfpack_imu_gnss_model.json", text);
+  static_cast<void>(ig::loadParams(path));  // the whole file is valid
+
+  motion::ImuParams<double> data;  // e.g. sensor.yaml's
+  data.acc_noise = 0.02;
+  data.gyro_noise = 1.7e-4;
+  data.gyro_drift = 1.9e-5;
+  std::vector<std::string> keys;
+  const motion::ImuParams<double> m = ig::imuModel(path, data, &keys);
+  CHECK(m.acc_noise == 0.5);
+  CHECK(m.gyro_drift == 2e-5);
+  CHECK(m.gyro_noise == 1.7e-4);
+  CHECK(keys == std::vector<std::string>{"acc_noise", "gyro_drift"});
+
+  // Without a model in the parameters, the data's figures as they are.
+  keys.clear();
+  const motion::ImuParams<double> d = ig::imuModel(WOLFPACK_EXAMPLES_DIR "/imu_gnss/imu_gnss.json", data, &keys);
+  CHECK(d.acc_noise == 0.02);
+  CHECK(keys.empty());
 }
