@@ -16,6 +16,7 @@ option(WOLFPACK_FIRMWARE_CHECKS "Cross-compile and run the Cortex-M4F checks (ne
 # examples' runs and tests, the firmware): .ci/setup.sh test builds those in Release and the unit
 # tests once, under the sanitizers, in a second tree.
 option(WOLFPACK_UNIT_TESTS "With WOLFPACK_BUILD_TESTS: build the unit tests (tests/<layer>/, plugins/*/tests/)" ON)
+option(WOLFPACK_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
 option(WOLFPACK_CHECK_HEADERS "Compile every public header alone (tests/headers)" ON)
 # Sanitizers for the test targets: address,undefined (CI) or thread (for the multi-threaded parts, later).
 set(WOLFPACK_SANITIZE "" CACHE STRING "Sanitizers for the tests: empty, address, undefined, address,undefined or thread")
@@ -124,4 +125,8 @@ if(WOLFPACK_BUILD_EXAMPLES)
 endif()
 if(WOLFPACK_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(WOLFPACK_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()

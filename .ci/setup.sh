@@ -82,16 +82,29 @@ else
   timed test.configure cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DWOLFPACK_BUILD_TESTS=ON \
     -DWOLFPACK_UNIT_TESTS=OFF -DWOLFPACK_BUILD_EXAMPLES=ON -DWOLFPACK_BUILD_BENCHMARKS=ON \
     -DWOLFPACK_FIRMWARE_CHECKS=ON "-DWOLFPACK_TU_TIMES=${tu_times}"
-  timed test.build cmake --build "$build" -j "$jobs"
-  timed test.ctest ctest --test-dir "$build" --output-on-failure -j "$jobs"
-
-  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
-  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
   tu_times=${WOLFPACK_TU_TIMES_DIR:+$WOLFPACK_TU_TIMES_DIR/sanitize.txt}
   timed unit.configure cmake -S . -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-Og -g1" \
     -DWOLFPACK_SANITIZE=address,undefined -DWOLFPACK_BUILD_TESTS=ON -DWOLFPACK_UNIT_TESTS=ON \
     -DWOLFPACK_BUILD_EXAMPLES=OFF -DWOLFPACK_BUILD_BENCHMARKS=OFF -DWOLFPACK_FIRMWARE_CHECKS=OFF \
     -DWOLFPACK_CHECK_HEADERS=OFF "-DWOLFPACK_TU_TIMES=${tu_times}"
-  timed unit.build cmake --build "$build-sanitize" -j "$jobs"
-  timed unit.ctest ctest --test-dir "$build-sanitize" --output-on-failure -j "$jobs" -LE install
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
+  export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+
+  # The trees build, then test, side by side: alone, each leaves a core idle in its tail (the
+  # Release tree alone: 515 CPU s in 336 s). The Release tree's output follows the other's.
+  release_log=$(mktemp)
+  (
+    timed test.build cmake --build "$build" -j "$jobs"
+    timed test.ctest ctest --test-dir "$build" --output-on-failure -j "$jobs"
+  ) >"$release_log" 2>&1 &
+  release=$!
+  unit_ok=0
+  timed unit.build cmake --build "$build-sanitize" -j "$jobs" &&
+    timed unit.ctest ctest --test-dir "$build-sanitize" --output-on-failure -j "$jobs" -LE install || unit_ok=$?
+  release_ok=0
+  wait "$release" || release_ok=$?
+  echo "==> the Release tree ($build), built and tested beside the sanitized one:"
+  cat "$release_log"
+  rm -f "$release_log"
+  [ "$unit_ok" -eq 0 ] && [ "$release_ok" -eq 0 ] || exit 1
 fi
