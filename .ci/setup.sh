@@ -90,21 +90,11 @@ else
   export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 
-  # The trees build, then test, side by side: alone, each leaves a core idle in its tail (the
-  # Release tree alone: 515 CPU s in 336 s). The Release tree's output follows the other's.
-  release_log=$(mktemp)
-  (
-    timed test.build cmake --build "$build" -j "$jobs"
-    timed test.ctest ctest --test-dir "$build" --output-on-failure -j "$jobs"
-  ) >"$release_log" 2>&1 &
-  release=$!
-  unit_ok=0
-  timed unit.build cmake --build "$build-sanitize" -j "$jobs" &&
-    timed unit.ctest ctest --test-dir "$build-sanitize" --output-on-failure -j "$jobs" -LE install || unit_ok=$?
-  release_ok=0
-  wait "$release" || release_ok=$?
-  echo "==> the Release tree ($build), built and tested beside the sanitized one:"
-  cat "$release_log"
-  rm -f "$release_log"
-  [ "$unit_ok" -eq 0 ] && [ "$release_ok" -eq 0 ] || exit 1
+  # One tree after the other: side by side (4 compiles on 2 cores) the builds took 1847 s of wall
+  # time against 336 + 1039 s one after the other, each TU ~40 % more CPU (Release 757 s against 515,
+  # sanitized 2544 against 2035).
+  timed test.build cmake --build "$build" -j "$jobs"
+  timed test.ctest ctest --test-dir "$build" --output-on-failure -j "$jobs"
+  timed unit.build cmake --build "$build-sanitize" -j "$jobs"
+  timed unit.ctest ctest --test-dir "$build-sanitize" --output-on-failure -j "$jobs" -LE install
 fi
