@@ -6,8 +6,8 @@
 #                               #     build/ (Release) and build-sanitize/ (the unit tests, ASan + UBSan)
 #
 # Package installation is the README's
-#   apt-get update && apt-get install -y cmake g++ time libeigen3-dev libceres-dev libsuitesparse-dev catch2 \
-#     nlohmann-json3-dev libbenchmark-dev gcc-arm-none-eabi libnewlib-arm-none-eabi \
+#   apt-get update && apt-get install -y cmake ninja-build g++ time libeigen3-dev libceres-dev libsuitesparse-dev \
+#     catch2 nlohmann-json3-dev libbenchmark-dev gcc-arm-none-eabi libnewlib-arm-none-eabi \
 #     libstdc++-arm-none-eabi-newlib qemu-system-arm
 # and is skipped when every package is already installed (so the command also works offline then).
 #
@@ -20,7 +20,7 @@ set -euo pipefail
 
 MAIN_EXAMPLE=imu_gnss  # the README's main example (examples/<name>.cpp or examples/<name>/<name>.cpp): change it here, nowhere else
 
-PACKAGES=(cmake g++ time libeigen3-dev libceres-dev libsuitesparse-dev catch2 nlohmann-json3-dev libbenchmark-dev
+PACKAGES=(cmake ninja-build g++ time libeigen3-dev libceres-dev libsuitesparse-dev catch2 nlohmann-json3-dev libbenchmark-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
 
 usage() { echo "usage: bash .ci/setup.sh example|test" >&2; exit 2; }
@@ -63,6 +63,14 @@ install_packages() {
 }
 
 timed "$mode.packages" install_packages
+
+# Ninja: a target's objects compile while the libraries it links are still building (Make's targets
+# wait for each other whole: the examples' programs and tests sat behind imu_gnss_estimator.cpp, the
+# Release tree's slowest TU). A tree configured before keeps its generator.
+if [ -z "${CMAKE_GENERATOR:-}" ]; then
+  cached=$(sed -n 's/^CMAKE_GENERATOR:INTERNAL=//p' "$build/CMakeCache.txt" 2>/dev/null || true)
+  export CMAKE_GENERATOR=${cached:-Ninja}
+fi
 
 if [ "$mode" = example ]; then
   [ -f "examples/$MAIN_EXAMPLE.cpp" ] || [ -f "examples/$MAIN_EXAMPLE/$MAIN_EXAMPLE.cpp" ] ||

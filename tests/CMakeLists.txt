@@ -43,8 +43,9 @@ if(TARGET wolfpack::ceres)
 endif()
 
 # The unit tests (WOLFPACK_UNIT_TESTS, top-level CMakeLists.txt): the layers', then each plugin's.
+# The slowest to compile first (CI's slowest-TU list), so that no large TU starts last on its own.
 if(WOLFPACK_UNIT_TESTS)
-  foreach(area meta lie state params motion io tree problem solver)
+  foreach(area solver lie motion problem tree state io params meta)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
       add_subdirectory(${area})
     endif()
