@@ -33,12 +33,31 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
+#include <optional>
 
 namespace wolfpack {
 
+/// What AbsoluteProcessor needs of its Policy (the list at the top of this file, checked).
+template <class P>
+concept AbsoluteProcessorPolicy =
+    requires {
+      typename P::Measurement;
+      typename P::Factor;
+    } && requires(const typename P::Measurement& m) {
+      { P::factor(m) } -> std::convertible_to<std::optional<typename P::Factor>>;
+      { P::vector(m).allFinite() } -> std::convertible_to<bool>;
+      { P::covariance(m).allFinite() } -> std::convertible_to<bool>;
+    };
+
 template <meta::FixedString Name, class Policy, std::size_t kPending = 16>
 class AbsoluteProcessor {
+  static_assert(AbsoluteProcessorPolicy<Policy>,
+                "wolfpack::AbsoluteProcessor<Name, Policy>: Policy must provide `using Measurement; using Factor;`, "
+                "`static std::optional<Factor> factor(const Measurement&)`, and `static auto vector(const "
+                "Measurement&)` and `static auto covariance(const Measurement&)` (fixed-size Eigen)");
+
  public:
   static constexpr meta::FixedString kName = Name;
   using Measurement = typename Policy::Measurement;

@@ -58,6 +58,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -132,8 +133,29 @@ struct FeatureTrackerParams {
   tree::Loss loss{};
 };
 
+/// What FeatureTracker needs of its Policy (the list at the top of this file, checked).
+template <class P>
+concept FeatureTrackerPolicy =
+    requires {
+      typename P::Observation;
+      typename P::Factor;
+    } && requires(const typename P::Observation& a, const typename P::Observation& b) {
+      { P::check(a) } -> std::convertible_to<motion::Status>;
+      { P::matches(a, b) } -> std::convertible_to<bool>;
+      { P::factor(a, b) } -> std::convertible_to<std::optional<typename P::Factor>>;
+      { P::vector(a).allFinite() } -> std::convertible_to<bool>;
+      { P::covariance(a).allFinite() } -> std::convertible_to<bool>;
+    };
+
 template <meta::FixedString Name, class Policy>
 class FeatureTracker {
+  static_assert(FeatureTrackerPolicy<Policy>,
+                "wolfpack::FeatureTracker<Name, Policy>: Policy must provide `using Observation; using Factor;`, "
+                "`static motion::Status check(const Observation&)`, `static bool matches(const Observation& in_last, "
+                "const Observation& in_incoming)`, `static std::optional<Factor> factor(const Observation& in_origin, "
+                "const Observation& in_last)`, and `static auto vector(const Observation&)` and `static auto "
+                "covariance(const Observation&)` (fixed-size Eigen)");
+
  public:
   static constexpr meta::FixedString kName = Name;
   using Observation = typename Policy::Observation;

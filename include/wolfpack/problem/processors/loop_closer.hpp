@@ -50,6 +50,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <concepts>
 #include <cstddef>
 #include <iterator>
 #include <optional>
@@ -74,8 +75,31 @@ struct LoopCloserParams {
   tree::Loss loss{};
 };
 
+/// What LoopCloser needs of its Policy (the list at the top of this file, checked).
+template <class P>
+concept LoopCloserPolicy =
+    requires {
+      typename P::Datum;
+      typename P::Measurement;
+      typename P::Factor;
+    } && requires(const typename P::Datum& d, const typename P::Measurement& m) {
+      { P::valid(d) } -> std::convertible_to<bool>;
+      { P::similarity(d, d) } -> std::convertible_to<double>;
+      { P::confirm(d, d) } -> std::convertible_to<std::optional<typename P::Measurement>>;
+      { P::factor(m) } -> std::convertible_to<std::optional<typename P::Factor>>;
+      { P::vector(m).allFinite() } -> std::convertible_to<bool>;
+      { P::covariance(m).allFinite() } -> std::convertible_to<bool>;
+    };
+
 template <meta::FixedString Name, class Policy, std::size_t kPending = 16>
 class LoopCloser {
+  static_assert(LoopCloserPolicy<Policy>,
+                "wolfpack::LoopCloser<Name, Policy>: Policy must provide `using Datum; using Measurement; using "
+                "Factor;`, `static bool valid(const Datum&)`, `static double similarity(const Datum& current, const "
+                "Datum& stored)`, `static std::optional<Measurement> confirm(const Datum& current, const Datum& "
+                "candidate)`, `static std::optional<Factor> factor(const Measurement&)`, and `static auto "
+                "vector(const Measurement&)` and `static auto covariance(const Measurement&)` (fixed-size Eigen)");
+
  public:
   static constexpr meta::FixedString kName = Name;
   using Datum = typename Policy::Datum;
