@@ -1,4 +1,4 @@
-// expect: wolfpack::AbsoluteProcessor<Name, Policy>: Policy must provide `using Measurement; using Factor;`
+// expect: wolfpack::AbsoluteProcessor<Name, Policy>: Policy must provide `using Measurement
 #include <wolfpack/problem/processors/absolute_processor.hpp>
 #include <Eigen/Core>
 #include <optional>

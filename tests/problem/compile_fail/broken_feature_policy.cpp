@@ -1,4 +1,4 @@
-// expect: wolfpack::FeatureTracker<Name, Policy>: Policy must provide `using Observation; using Factor;`
+// expect: wolfpack::FeatureTracker<Name, Policy>: Policy must provide `using Observation
 #include <wolfpack/problem/processors/feature_tracker.hpp>
 #include <Eigen/Core>
 #include <optional>

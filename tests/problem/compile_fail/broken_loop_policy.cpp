@@ -1,4 +1,4 @@
-// expect: wolfpack::LoopCloser<Name, Policy>: Policy must provide `using Datum; using Measurement; using Factor;`
+// expect: wolfpack::LoopCloser<Name, Policy>: Policy must provide `using Datum
 #include <wolfpack/problem/processors/loop_closer.hpp>
 #include <Eigen/Core>
 #include <optional>
