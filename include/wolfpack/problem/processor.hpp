@@ -36,6 +36,14 @@
 
 namespace wolfpack {
 
+/// A policy's per-datum check (every processor's): vector(x) and covariance(x) are fixed-size Eigen
+/// values whose finiteness is tested without allocating.
+template <class P, class X>
+concept ChecksDatum = requires(const X& x) {
+  { P::vector(x).allFinite() } -> std::convertible_to<bool>;
+  { P::covariance(x).allFinite() } -> std::convertible_to<bool>;
+};
+
 /// When a processor asks for a keyframe (each 0 = that criterion off).
 struct KeyframeVote {
   bool enabled = true;

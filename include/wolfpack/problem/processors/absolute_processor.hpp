@@ -47,9 +47,7 @@ concept AbsoluteProcessorPolicy =
       typename P::Factor;
     } && requires(const typename P::Measurement& m) {
       { P::factor(m) } -> std::convertible_to<std::optional<typename P::Factor>>;
-      { P::vector(m).allFinite() } -> std::convertible_to<bool>;
-      { P::covariance(m).allFinite() } -> std::convertible_to<bool>;
-    };
+    } && ChecksDatum<P, typename P::Measurement>;
 
 template <meta::FixedString Name, class Policy, std::size_t kPending = 16>
 class AbsoluteProcessor {

@@ -143,9 +143,7 @@ concept FeatureTrackerPolicy =
       { P::check(a) } -> std::convertible_to<motion::Status>;
       { P::matches(a, b) } -> std::convertible_to<bool>;
       { P::factor(a, b) } -> std::convertible_to<std::optional<typename P::Factor>>;
-      { P::vector(a).allFinite() } -> std::convertible_to<bool>;
-      { P::covariance(a).allFinite() } -> std::convertible_to<bool>;
-    };
+    } && ChecksDatum<P, typename P::Observation>;
 
 template <meta::FixedString Name, class Policy>
 class FeatureTracker {

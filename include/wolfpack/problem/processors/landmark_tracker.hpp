@@ -57,9 +57,7 @@ concept LandmarkTrackerPolicy =
       { P::id(l) } -> std::convertible_to<int>;
       { P::makeLandmark(o) } -> std::convertible_to<typename P::Landmark>;
       { P::factor(o) } -> std::convertible_to<std::optional<typename P::Factor>>;
-      { P::vector(o).allFinite() } -> std::convertible_to<bool>;
-      { P::covariance(o).allFinite() } -> std::convertible_to<bool>;
-    };
+    } && ChecksDatum<P, typename P::Observation>;
 
 template <meta::FixedString Name, class Policy>
 class LandmarkTracker {

@@ -87,9 +87,7 @@ concept LoopCloserPolicy =
       { P::similarity(d, d) } -> std::convertible_to<double>;
       { P::confirm(d, d) } -> std::convertible_to<std::optional<typename P::Measurement>>;
       { P::factor(m) } -> std::convertible_to<std::optional<typename P::Factor>>;
-      { P::vector(m).allFinite() } -> std::convertible_to<bool>;
-      { P::covariance(m).allFinite() } -> std::convertible_to<bool>;
-    };
+    } && ChecksDatum<P, typename P::Measurement>;
 
 template <meta::FixedString Name, class Policy, std::size_t kPending = 16>
 class LoopCloser {
