@@ -152,16 +152,13 @@ class MotionFactor {
   MotionFactor(const Model& model, const PreintegratedMotion<Model>& motion, detail::NoSqrtInfo)
       : model_(model), motion_(motion) {}
 
-  /// W·M for a lower-triangular W, one row at a time with compile-time lengths (row k reads the first
-  /// k + 1 rows of M). Eigen's triangularView product is a general blocked routine, slower than the
-  /// arithmetic at these sizes.
-  template <int N, class Mat>
-  static Mat lowerTimes(const Eigen::Matrix<S, N, N>& W, const Mat& M) {
-    Mat out;
-    [&]<int... k>(std::integer_sequence<int, k...>) {
-      ((out.row(k) = W.row(k).template head<k + 1>().lazyProduct(M.template topRows<k + 1>())), ...);
-    }(std::make_integer_sequence<int, N>{});
-    return out;
+  /// W·v for the lower-triangular W (its upper part is stored as zeros): one dense fixed-size product,
+  /// vectorized (factor/imu: residual 210 against 203 ns, with Jacobians equal), one instantiation; the
+  /// former per-row products (head<k + 1>, N of them) made the IMU factor's residual 5 s of template
+  /// instantiation in every TU that used it (clang -ftime-trace).
+  template <int N>
+  static Eigen::Matrix<S, N, 1> lowerTimes(const Eigen::Matrix<S, N, N>& W, const Eigen::Matrix<S, N, 1>& v) {
+    return W.lazyProduct(v);
   }
 
   /// W = L⁻¹ (lower triangular) with Q = L Lᵀ; false if Q is not positive definite.
