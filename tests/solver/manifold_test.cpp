@@ -1,5 +1,6 @@
 // LieManifold<G> for every group: the manifold laws, PlusJacobian and MinusJacobian against the
-// shared numeric checker, the pseudo-inverse structure ambient.hpp relies on, SO3 = Ceres's
+// shared numeric checker, the forward-mode PlusJacobian (groups without a closed form) against the
+// closed form, the pseudo-inverse structure ambient.hpp relies on, SO3 = Ceres's
 // EigenQuaternionManifold, and the tangent → ambient conversion.
 #include "support/jacobian_check.hpp"
 
@@ -106,6 +107,16 @@ TEMPLATE_LIST_TEST_CASE("solver: LieManifold laws and Jacobians", "[solver][mani
     const Eigen::Matrix<double, kA, kA> PM = P * M;
     CHECK((PM - PM.transpose()).norm() < 1e-14);
     CHECK((PM * PM - PM).norm() < 1e-14);
+  }
+}
+
+// lie/'s groups have closed-form P; any other group gets P by forward mode through its own plus().
+// One group (translation and rotation blocks) shows the fallback is the same P.
+TEST_CASE("solver: the forward-mode PlusJacobian (other groups) equals the closed form", "[solver][manifold]") {
+  std::mt19937 rng(5);
+  for (const lie::SE23d& x : samplePoints<lie::SE23d>(rng)) {
+    const double* xd = x.coeffs().data();
+    CHECK((cb::detail::plusJacobianForwardMode<lie::SE23d>(xd) - cb::plusJacobian<lie::SE23d>(xd)).norm() < 1e-15);
   }
 }
 

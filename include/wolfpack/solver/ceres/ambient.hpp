@@ -10,9 +10,14 @@
 // unit quaternion / unit complex part rescaled, vector parts untouched).
 //
 // How P and M are derived, once for every group:
-//   * P(x) by forward-mode differentiation of the group's own plus(): one evaluation of
-//     x.cast<Jet>() ⊕ δ with δ_j = Jet(0, j). It is exact (no step), goes through the same code as
-//     the double plus, and needs no per-group formula. Rn short-cuts to P = I.
+//   * P(x) in closed form for lie/'s groups, from x·Exp(δ) at δ = 0: a rotation matrix R(x) on each
+//     vector part (SE2, SE3: translation; SE23: position and velocity), (−s, c) for SO2's (c, s),
+//     ½ [w I + [v]×; −vᵀ] for a quaternion (v, w) (q ⊗ (δ/2, 1)), I for Rn, the elements' blocks on
+//     the diagonal for a Bundle. Any other group: forward-mode differentiation of its own plus(), one
+//     evaluation of x.cast<Jet>() ⊕ δ with δ_j = Jet(0, j) (exact, no per-group formula; tests/solver/
+//     checks both ways agree). The closed forms are there for cost: under the sanitizers the Jet
+//     plus of SE23 alone compiled to a quarter of its test's code, and Ceres calls P at every
+//     Jacobian evaluation.
 //   * M(x) = (EᵀE)⁻¹ P(x)ᵀ with E = P(identity). For every group of lie/ the coefficients of x·g are
 //     an orthogonal map of those of g (rotation matrices act on the vector parts, quaternion or complex
 //     multiplication on the rotation part), so P(x) = A(x)·E with A(x) orthogonal and P(x)ᵀP(x) = EᵀE
@@ -46,6 +51,7 @@
 //  * The tangent Jacobian must be in the group's own tangent order (docs/conventions.md).
 #pragma once
 
+#include <wolfpack/lie/bundle.hpp>
 #include <wolfpack/lie/map.hpp>
 #include <wolfpack/lie/rn.hpp>
 
@@ -56,6 +62,19 @@
 
 #include <type_traits>
 
+namespace wolfpack::lie {  // the groups with a closed-form P (their headers stay the user's choice)
+template <class S>
+class SO2;
+template <class S>
+class SO3;
+template <class S>
+class SE2;
+template <class S>
+class SE3;
+template <class S>
+class SE23;
+}  // namespace wolfpack::lie
+
 namespace wolfpack::ceres_backend {
 
 namespace detail {
@@ -64,6 +83,38 @@ template <class G>
 struct IsRn : std::false_type {};
 template <class S, int N>
 struct IsRn<lie::Rn<S, N>> : std::true_type {};
+
+/// Which closed form of P a group has (kNone: forward-mode differentiation).
+enum class PlusForm { kNone, kSO2, kSO3, kSE2, kSE3, kSE23, kBundle };
+template <class G>
+inline constexpr PlusForm kPlusForm = PlusForm::kNone;
+template <>
+inline constexpr PlusForm kPlusForm<lie::SO2<double>> = PlusForm::kSO2;
+template <>
+inline constexpr PlusForm kPlusForm<lie::SO3<double>> = PlusForm::kSO3;
+template <>
+inline constexpr PlusForm kPlusForm<lie::SE2<double>> = PlusForm::kSE2;
+template <>
+inline constexpr PlusForm kPlusForm<lie::SE3<double>> = PlusForm::kSE3;
+template <>
+inline constexpr PlusForm kPlusForm<lie::SE23<double>> = PlusForm::kSE23;
+template <class... G>
+inline constexpr PlusForm kPlusForm<lie::Bundle<G...>> = PlusForm::kBundle;
+
+/// ½ [w I + [v]×; −vᵀ] = d (q ⊗ Exp(θ))/dθ at θ = 0, for q = (x, y, z, w) of unit norm.
+inline Eigen::Matrix<double, 4, 3> quaternionPlusJacobian(const double* q) {
+  const double x = q[0], y = q[1], z = q[2], w = q[3];
+  Eigen::Matrix<double, 4, 3> P;
+  P << w, -z, y,  //
+      z, w, -x,   //
+      -y, x, w,   //
+      -x, -y, -z;
+  return 0.5 * P;
+}
+
+inline Eigen::Matrix3d quaternionRotation(const double* q) {
+  return Eigen::Map<const Eigen::Quaterniond>(q).toRotationMatrix();
+}
 
 /// A lie group value type with scalar double (what a Ceres parameter block can hold).
 template <class G>
@@ -92,25 +143,61 @@ using PlusJacobian = Eigen::Matrix<double, G::kAmbientDim, G::kTangentDim>;
 template <class G>
 using MinusJacobian = Eigen::Matrix<double, G::kTangentDim, G::kAmbientDim>;
 
-/// P(x) = d coeffs(x ⊕ δ)/dδ at δ = 0 (exact: one forward-mode evaluation of G's plus).
+namespace detail {
+
+/// P(x) by one forward-mode evaluation of G's plus (exact; any group).
+template <class G>
+PlusJacobian<G> plusJacobianForwardMode(const double* x) {
+  constexpr int kT = G::kTangentDim;
+  using Jet = ceres::Jet<double, kT>;
+  using GJet = typename lie::detail::Traits<G>::template Rebind<Jet>;
+  const GJet x_jet = lie::Map<const G>(x).template cast<Jet>();
+  typename GJet::Tangent delta;
+  for (int j = 0; j < kT; ++j) delta[j] = Jet(0.0, j);
+  const GJet y = x_jet.plus(delta);
+  PlusJacobian<G> P;
+  for (int i = 0; i < G::kAmbientDim; ++i) P.row(i) = y.coeffs()[i].v.transpose();
+  return P;
+}
+
+}  // namespace detail
+
+/// P(x) = d coeffs(x ⊕ δ)/dδ at δ = 0 (closed form for lie/'s groups, forward mode otherwise).
 template <class G>
 PlusJacobian<G> plusJacobian(const double* x) {
   static_assert(detail::CheckDoubleGroup<G>::value);
+  using detail::PlusForm;
+  constexpr PlusForm kForm = detail::kPlusForm<G>;
+  PlusJacobian<G> P = PlusJacobian<G>::Zero();
   if constexpr (detail::IsRn<G>::value) {
-    (void)x;
-    return PlusJacobian<G>::Identity();
+    P.setIdentity();
+  } else if constexpr (kForm == PlusForm::kSO2) {  // (c, s)
+    P << -x[1], x[0];
+  } else if constexpr (kForm == PlusForm::kSO3) {
+    P = detail::quaternionPlusJacobian(x);
+  } else if constexpr (kForm == PlusForm::kSE2) {  // (x, y, c, s), tangent (ρ, θ)
+    P.template topLeftCorner<2, 2>() << x[2], -x[3], x[3], x[2];
+    P(2, 2) = -x[3];
+    P(3, 2) = x[2];
+  } else if constexpr (kForm == PlusForm::kSE3) {  // (t, q), tangent (ρ, θ)
+    P.template topLeftCorner<3, 3>() = detail::quaternionRotation(x + 3);
+    P.template bottomRightCorner<4, 3>() = detail::quaternionPlusJacobian(x + 3);
+  } else if constexpr (kForm == PlusForm::kSE23) {  // (p, v, q), tangent (ρ, ν, θ)
+    const Eigen::Matrix3d R = detail::quaternionRotation(x + 6);
+    P.template block<3, 3>(0, 0) = R;
+    P.template block<3, 3>(3, 3) = R;
+    P.template block<4, 3>(6, 6) = detail::quaternionPlusJacobian(x + 6);
+  } else if constexpr (kForm == PlusForm::kBundle) {
+    using Tr = lie::detail::Traits<G>;
+    lie::detail::forEachIndex<Tr::kSize>([&](auto i) {
+      using E = typename Tr::template Element<i>;
+      P.template block<E::kAmbientDim, E::kTangentDim>(Tr::kAmbientOffsets[i], Tr::kTangentOffsets[i]) =
+          plusJacobian<E>(x + Tr::kAmbientOffsets[i]);
+    });
   } else {
-    constexpr int kT = G::kTangentDim;
-    using Jet = ceres::Jet<double, kT>;
-    using GJet = typename lie::detail::Traits<G>::template Rebind<Jet>;
-    const GJet x_jet = lie::Map<const G>(x).template cast<Jet>();
-    typename GJet::Tangent delta;
-    for (int j = 0; j < kT; ++j) delta[j] = Jet(0.0, j);
-    const GJet y = x_jet.plus(delta);
-    PlusJacobian<G> P;
-    for (int i = 0; i < G::kAmbientDim; ++i) P.row(i) = y.coeffs()[i].v.transpose();
-    return P;
+    P = detail::plusJacobianForwardMode<G>(x);
   }
+  return P;
 }
 
 /// (EᵀE)⁻¹ with E = P(identity): the constant that turns Pᵀ into P's pseudo-inverse (see the essay).
