@@ -24,6 +24,20 @@ set_property(CACHE WOLFPACK_SANITIZE PROPERTY STRINGS "" address undefined "addr
 if(NOT WOLFPACK_SANITIZE MATCHES "^(|address|undefined|address,undefined|undefined,address|thread)$")
   message(FATAL_ERROR "WOLFPACK_SANITIZE=${WOLFPACK_SANITIZE}: use address, undefined, address,undefined or thread")
 endif()
+# UndefinedBehaviorSanitizer's checks as a trap instruction in place of a call into its runtime with
+# a source-location record per check: the same checks but vptr (it needs the runtime; wolfpack's only
+# polymorphic classes are its two final Ceres adapters), 13 % less compile time under both sanitizers
+# (tests/problem/threaded_test.cpp: 57.5 → 49.9 s CPU). A check that fires is a SIGILL: Catch2 names
+# the test and, with ASAN_OPTIONS=handle_sigill=1 (.ci/setup.sh), AddressSanitizer prints the stack
+# with file:line. OFF: UBSan's own report (what was undefined, the values).
+option(WOLFPACK_UBSAN_TRAP "With WOLFPACK_SANITIZE=…undefined: trap on undefined behaviour (no UBSan runtime)" OFF)
+set(WOLFPACK_SANITIZE_FLAGS "")
+if(WOLFPACK_SANITIZE)
+  set(WOLFPACK_SANITIZE_FLAGS -fsanitize=${WOLFPACK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  if(WOLFPACK_UBSAN_TRAP AND WOLFPACK_SANITIZE MATCHES "undefined")
+    list(APPEND WOLFPACK_SANITIZE_FLAGS -fsanitize-undefined-trap-on-error)
+  endif()
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 # compile_commands.json: for clangd, and for benchmarks/compile_time (the compile-time benchmark).
@@ -69,8 +83,7 @@ if(Ceres_FOUND)
   # Instrumented like the tests that link it (tests/CMakeLists.txt): its mutex, thread and mirror are
   # what ThreadSanitizer checks, and Eigen's heap layout must match across the two (ASan).
   if(WOLFPACK_SANITIZE)
-    target_compile_options(wolfpack_ceres PRIVATE -fsanitize=${WOLFPACK_SANITIZE} -fno-omit-frame-pointer
-                                                  -fno-sanitize-recover=all)
+    target_compile_options(wolfpack_ceres PRIVATE ${WOLFPACK_SANITIZE_FLAGS})
     target_compile_definitions(wolfpack_ceres PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
   endif()
 endif()

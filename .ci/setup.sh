@@ -83,19 +83,21 @@ else
   # examples with their tests and runs, the benchmarks, every public header alone, the installed
   # package, the firmware. $build-sanitize: the unit tests (tests/<layer>/, plugins/*/tests/) under
   # AddressSanitizer + UndefinedBehaviorSanitizer, asserts on, every Jacobian against numeric and
-  # autodiff. -Og: the compile is the cost (tests/problem/imu_bias_test.cpp under both sanitizers:
-  # 179 s CPU at -O1, 136 s at -Og, 129 s at -O0, whose runs are much slower). -g1: line tables only,
-  # so reports still name file:line, at 0.57x the compile time of -g.
+  # autodiff. UBSan traps (WOLFPACK_UBSAN_TRAP, CMakeLists.txt: 13 % less compile; a trap's stack
+  # and file:line come from ASan's handle_sigill). -Og: the compile is the cost
+  # (tests/problem/imu_bias_test.cpp under both sanitizers: 179 s CPU at -O1, 136 s at -Og, 129 s at
+  # -O0, whose runs are much slower). -g1: line tables only, so reports still name file:line, at
+  # 0.57x the compile time of -g.
   tu_times=${WOLFPACK_TU_TIMES_DIR:+$WOLFPACK_TU_TIMES_DIR/release.txt}
   timed test.configure cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DWOLFPACK_BUILD_TESTS=ON \
     -DWOLFPACK_UNIT_TESTS=OFF -DWOLFPACK_BUILD_EXAMPLES=ON -DWOLFPACK_BUILD_BENCHMARKS=ON \
     -DWOLFPACK_FIRMWARE_CHECKS=ON "-DWOLFPACK_TU_TIMES=${tu_times}"
   tu_times=${WOLFPACK_TU_TIMES_DIR:+$WOLFPACK_TU_TIMES_DIR/sanitize.txt}
   timed unit.configure cmake -S . -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-Og -g1" \
-    -DWOLFPACK_SANITIZE=address,undefined -DWOLFPACK_BUILD_TESTS=ON -DWOLFPACK_UNIT_TESTS=ON \
+    -DWOLFPACK_SANITIZE=address,undefined -DWOLFPACK_UBSAN_TRAP=ON -DWOLFPACK_BUILD_TESTS=ON -DWOLFPACK_UNIT_TESTS=ON \
     -DWOLFPACK_BUILD_EXAMPLES=OFF -DWOLFPACK_BUILD_BENCHMARKS=OFF -DWOLFPACK_FIRMWARE_CHECKS=OFF \
     -DWOLFPACK_CHECK_HEADERS=OFF "-DWOLFPACK_TU_TIMES=${tu_times}"
-  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
+  export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:handle_sigill=1}
   export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
 
   # One tree after the other: side by side (4 compiles on 2 cores) the builds took 1847 s of wall

@@ -2,7 +2,7 @@ find_package(Catch2 2.13 REQUIRED)
 
 # WOLFPACK_SANITIZE (top-level CMakeLists.txt) instruments every target of the test tree.
 if(WOLFPACK_SANITIZE)
-  add_compile_options(-fsanitize=${WOLFPACK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_compile_options(${WOLFPACK_SANITIZE_FLAGS})
   add_link_options(-fsanitize=${WOLFPACK_SANITIZE})
   # Under ASan, Eigen stops trusting malloc's 16-byte alignment and pads its heap blocks itself
   # (handmade_aligned_malloc), while the uninstrumented libceres frees and allocates plain malloc
