@@ -25,6 +25,7 @@
 
 #include <wolfpack/io/detail/text_lines.hpp>
 #include <wolfpack/io/error.hpp>
+#include <wolfpack/lie/so3.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 
 #include <Eigen/Core>
@@ -168,10 +169,10 @@ inline EurocImuSensor readEurocImuSensor(const std::string& path) {
   if (!finite) throw ReadError("wolfpack.io.parse", where, "T_BS data must be finite numbers (nan, inf or out of range)");
   // A rigid transform, as the JSON path requires of R_b_s: anything else was integrated as given.
   const Eigen::Matrix3d R = s.T_B_S.topLeftCorner<3, 3>();
-  if ((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() >= 1e-6 || !(R.determinant() > 0) ||
-      s.T_B_S.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
+  if (!lie::isRotationMatrix(R) || s.T_B_S.row(3) != Eigen::RowVector4d(0, 0, 0, 1))
     throw ReadError("wolfpack.io.range", where,
-                    "T_BS must be a rigid transform (rotation R^T R = I to 1e-6, det R > 0; last row 0 0 0 1)");
+                    std::string("T_BS must be a rigid transform (rotation ") + lie::kRotationMatrixRule +
+                        "; last row 0 0 0 1)");
   return s;
 }
 

@@ -167,4 +167,13 @@ class SO3 : public detail::SO3Base<SO3<S>> {
 using SO3d = SO3<double>;
 using SO3f = SO3<float>;
 
+/// What a user-given rotation matrix must satisfy (the readers' error messages quote it).
+inline constexpr const char* kRotationMatrixRule = "R^T R = I to 1e-6, det R > 0";
+/// Whether R is a rotation matrix: ‖RᵀR − I‖ < 1e-6 and det R > 0 (false for NaN entries). SO3(R)
+/// assumes it; a reflection or a scaled matrix would otherwise give an unrelated quaternion.
+template <class S>
+bool isRotationMatrix(const Eigen::Matrix<S, 3, 3>& R) {
+  return (R.transpose() * R - Eigen::Matrix<S, 3, 3>::Identity()).norm() < S(1e-6) && R.determinant() > S(0);
+}
+
 }  // namespace wolfpack::lie

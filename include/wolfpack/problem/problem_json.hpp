@@ -373,9 +373,9 @@ void readParams(params::Reader& r, ImuParams<S>& p) {
   p.acc_drift = r.optional("acc_drift", p.acc_drift, params::nonNegative());
   p.gyro_drift = r.optional("gyro_drift", p.gyro_drift, params::nonNegative());
   p.gravity = r.optional("gravity", p.gravity);
-  p.R_b_s = r.optional("R_b_s", p.R_b_s, params::rule("must be a rotation matrix (R^T R = I to 1e-6, det R > 0)", [](const Mat3& R) {
-                         return (R.transpose() * R - Mat3::Identity()).norm() < S(1e-6) && R.determinant() > S(0);
-                       }));
+  p.R_b_s = r.optional("R_b_s", p.R_b_s,
+                       params::rule(std::string("must be a rotation matrix (") + lie::kRotationMatrixRule + ")",
+                                    [](const Mat3& R) { return lie::isRotationMatrix(R); }));
   p.acc_range = r.optional("acc_range", p.acc_range, params::positive());
   p.gyro_range = r.optional("gyro_range", p.gyro_range, params::positive());
 }
