@@ -58,6 +58,7 @@
 #include <ceres/jet.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <Eigen/LU>
 
 #include <type_traits>
