@@ -169,6 +169,7 @@ TEST_CASE("problem json: values other than the defaults reach every struct") {
   doc["sensors"]["rb"]["processors"]["range_bearing"]["min_tracked"] = 3;
   doc["sensors"]["rb"]["processors"]["range_bearing"]["loss"]["type"] = "soft_l1";
   doc["sensors"]["fix"]["processors"]["absolute_pose"]["vote"] = {{"enabled", true}, {"max_time_span", 2.0}};
+  doc["sensors"]["fix"]["processors"]["absolute_pose"]["max_norm"] = 5e3;
   doc["solver"]["linear_solver"] = "dense_qr";
   doc["solver"]["threaded"] = true;
   doc["prune_empty_parents"] = true;
@@ -187,6 +188,7 @@ TEST_CASE("problem json: values other than the defaults reach every struct") {
   CHECK(std::get<1>(p.processors).loss.kind == tree::Loss::Kind::kSoftLOne);
   CHECK(std::get<2>(p.processors).vote.enabled);
   CHECK(std::get<2>(p.processors).vote.max_time_span == 2.0);
+  CHECK(std::get<2>(p.processors).max_norm == 5e3);
   CHECK(p.backend.linear_solver == ceres_backend::LinearSolver::kDenseQr);
   CHECK(p.backend.threaded);
   CHECK(p.prune_empty_parents);

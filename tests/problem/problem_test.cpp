@@ -180,6 +180,35 @@ TEST_CASE("problem: a fix far ahead of the newest keyframe is refused and blocks
   CHECK(est.tree().check().ok());
 }
 
+// One finite fix at 1e300 m, joined, corrupted the run for good (issue 14): a measurement longer
+// than max_norm (1e7 by default) is refused as beyond the sensor's range and changes nothing.
+TEST_CASE("problem: an implausibly far fix is refused and the estimate stays valid") {
+  Estimator est(hello::params(false));
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  for (int k = 1; k <= 15; ++k) est.process<"odom">(at(0.1 * k), World::increment(0.1 * (k - 1), 0.1 * k));
+  PoseMeasurement<Space2d> fix;
+  fix.covariance = 0.01 * Eigen::Matrix3d::Identity();
+  const std::size_t factors = est.tree().factors<AbsolutePose<Space2d>>().size();
+  for (const double far : {1e300, 2e7}) {
+    fix.p = Eigen::Vector2d(far, 0.0);
+    CHECK(est.process<"fix">(at(1.0), fix) == motion::Status::kBeyondRange);
+  }
+  CHECK(est.processor<2>().stats().refused == 2);
+  CHECK(est.tree().factors<AbsolutePose<Space2d>>().size() == factors);
+  fix.p = World::pose(1.0).p;
+  fix.R = World::pose(1.0).R;
+  REQUIRE(est.process<"fix">(at(1.0), fix) == motion::Status::kOk);  // not blocked: refused data set no order
+  CHECK(est.tree().factors<AbsolutePose<Space2d>>().size() == factors + 1);
+  // The limit is a parameter (JSON "max_norm"); 0 turns it off.
+  auto p = hello::params(false);
+  std::get<2>(p.processors).max_norm = 0.0;
+  Estimator open(p);
+  open.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  fix.p = Eigen::Vector2d(2e7, 0.0);
+  CHECK(open.process<"fix">(at(0.0), fix) == motion::Status::kOk);
+  CHECK(est.tree().check().ok());
+}
+
 // A time tolerance longer than the buffer's span made the vote reuse the origin keyframe: nothing
 // closed, the buffer filled, and every later sample was refused (issue 14: the IMU was lost).
 TEST_CASE("problem: a time tolerance longer than the buffer's span does not stop the keyframes") {

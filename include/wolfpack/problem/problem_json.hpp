@@ -39,7 +39,7 @@
 //                DiffDrive       {"k_wheel_var", "min_wheel_var", "min_var_rate"}
 //                Imu             {"acc_noise", "gyro_noise", "acc_drift", "gyro_drift", "acc_range", "gyro_range", "gravity": [3],
 //                                 "R_b_s": [[3], [3], [3]]}
-//     AbsoluteProcessor  {"time_tolerance", "vote": <vote>, "loss": <loss>, "max_lead"}
+//     AbsoluteProcessor  {"time_tolerance", "vote": <vote>, "loss": <loss>, "max_lead", "max_norm"}
 //     LandmarkTracker    {"time_tolerance", "min_tracked", "max_time_span", "loss": <loss>}
 //     FeatureTracker     {"time_tolerance", "min_tracks", "max_time_span", "max_new_features", "loss": <loss>}
 //     LoopCloser         {"time_tolerance", "min_keyframes_apart", "min_similarity", "max_distance",
@@ -447,6 +447,7 @@ void readParams(params::Reader& r, P& p) {
   p.vote = r.optional("vote", p.vote);
   detail::json::readTimingAndLoss(r, p);
   if constexpr (requires { p.max_lead; }) p.max_lead = r.optional("max_lead", p.max_lead, params::nonNegative());
+  if constexpr (requires { p.max_norm; }) p.max_norm = r.optional("max_norm", p.max_norm, params::nonNegative());
 }
 /// LandmarkTracker<…>::Params.
 template <detail::json::TrackerParamsShape P>

@@ -12,6 +12,8 @@
 //   static std::optional<Factor> factor(const Measurement&);   // nullopt: covariance not SPD
 //   static auto vector(const Measurement&); static auto covariance(const Measurement&);  // fixed-size Eigen: checked per datum without allocating
 //
+// A finite datum whose vector is longer than max_norm (1e7: 10 000 km for a position fix) is refused
+// (kBeyondRange): no sensor reads it, and one fix at 1e300 m, joined, corrupted the run for good.
 // A datum stamped before the last accepted one is refused (kOutOfOrder), one at the same stamp too
 // (kDuplicate): a second factor from the same reading would count it twice. One that would wait
 // while stamped more than max_lead after the newest keyframe is refused (kTooFarAhead) and does not
@@ -69,6 +71,7 @@ class AbsoluteProcessor {
     KeyframeVote vote{.enabled = false, .max_time_span = 0.0};
     tree::Loss loss{};
     double max_lead = 60.0;  // [s] a waiting datum may be this far after the newest keyframe; 0: no limit
+    double max_norm = 1e7;   // [the vector's units: m for a fix] longer is refused (kBeyondRange); 0: no limit
   };
   AbsoluteProcessor() : AbsoluteProcessor(Params{}) {}
   explicit AbsoluteProcessor(const Params& p) : params_(p) {}
@@ -81,6 +84,10 @@ class AbsoluteProcessor {
     if (!Policy::vector(m).allFinite() || !Policy::covariance(m).allFinite()) {
       ++stats_.refused;
       return motion::Status::kNonFinite;
+    }
+    if (params_.max_norm > 0 && !(Policy::vector(m).norm() <= params_.max_norm)) {
+      ++stats_.refused;
+      return motion::Status::kBeyondRange;
     }
     if (!Policy::factor(m)) {
       ++stats_.refused;
