@@ -26,6 +26,17 @@ void run(E& est, const World& w, double seconds, std::mt19937* rng = nullptr) {
   }
 }
 
+// Odometry alone for 1.5 s (keyframes at 0 … 1 s), and a pose fix with σ 0.1 to feed the "fix" sensor.
+void driveOdometryOnly(Estimator& est) {
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  for (int k = 1; k <= 15; ++k) est.process<"odom">(at(0.1 * k), World::increment(0.1 * (k - 1), 0.1 * k));
+}
+PoseMeasurement<Space2d> someFix() {
+  PoseMeasurement<Space2d> fix;
+  fix.covariance = 0.01 * Eigen::Matrix3d::Identity();
+  return fix;
+}
+
 }  // namespace
 
 TEST_CASE("problem: hello world — odometry keyframes, range-bearing joins them, Ceres recovers the extrinsics") {
@@ -164,10 +175,8 @@ TEST_CASE("problem: bad data is refused with its status and changes nothing") {
 // wait further than max_lead after the newest keyframe is refused and does not move the order.
 TEST_CASE("problem: a fix far ahead of the newest keyframe is refused and blocks nothing") {
   Estimator est(hello::params(false));
-  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
-  for (int k = 1; k <= 15; ++k) est.process<"odom">(at(0.1 * k), World::increment(0.1 * (k - 1), 0.1 * k));
-  PoseMeasurement<Space2d> fix;
-  fix.covariance = 0.01 * Eigen::Matrix3d::Identity();
+  driveOdometryOnly(est);
+  PoseMeasurement<Space2d> fix = someFix();
   const std::size_t factors = est.tree().factors<AbsolutePose<Space2d>>().size();
   CHECK(est.process<"fix">(at(3600.0), fix) == motion::Status::kTooFarAhead);
   CHECK(motion::describe(motion::Status::kTooFarAhead) ==
@@ -184,10 +193,8 @@ TEST_CASE("problem: a fix far ahead of the newest keyframe is refused and blocks
 // than max_norm (1e7 by default) is refused as beyond the sensor's range and changes nothing.
 TEST_CASE("problem: an implausibly far fix is refused and the estimate stays valid") {
   Estimator est(hello::params(false));
-  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
-  for (int k = 1; k <= 15; ++k) est.process<"odom">(at(0.1 * k), World::increment(0.1 * (k - 1), 0.1 * k));
-  PoseMeasurement<Space2d> fix;
-  fix.covariance = 0.01 * Eigen::Matrix3d::Identity();
+  driveOdometryOnly(est);
+  PoseMeasurement<Space2d> fix = someFix();
   const std::size_t factors = est.tree().factors<AbsolutePose<Space2d>>().size();
   for (const double far : {1e300, 2e7}) {
     fix.p = Eigen::Vector2d(far, 0.0);
