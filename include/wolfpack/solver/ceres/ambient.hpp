@@ -24,6 +24,8 @@
 //     is a constant. Hence M·P = (EᵀE)⁻¹ PᵀP = I, and M is P's Moore–Penrose pseudo-inverse: it
 //     vanishes on the normal directions (the quaternion's radial one), which is exactly the
 //     derivative of ⊖ composed with the projection π. (The tests check PᵀP = EᵀE at random points.)
+//     For lie/'s groups EᵀE is diagonal (1 per vector or SO2 coordinate, ¼ per quaternion one), so
+//     (EᵀE)⁻¹ is a diagonal scaling; only a group without a closed form gets a matrix inverse.
 //
 // Why J_r_x = J_r_τ · M is the right thing to hand to Ceres: Ceres never uses J_r_x alone; it
 // forms the tangent Jacobian J_r_x · P(x) (and solves for δ in the tangent). With J_r_x = J_r_τ · M,
@@ -212,6 +214,16 @@ const Eigen::Matrix<double, G::kTangentDim, G::kTangentDim>& tangentMetricInvers
   return kInverse;
 }
 
+/// The diagonal of (EᵀE)⁻¹ for the groups with a closed-form P, where EᵀE is diagonal (orthogonal
+/// blocks: 1 on vector and SO2 parts, ¼ on a quaternion's): no fixed-size matrix inverse (an LU per
+/// tangent size, ~1.8 s of template instantiation each) is instantiated for them.
+template <class G>
+const Eigen::Matrix<double, G::kTangentDim, 1>& tangentMetricInverseDiagonal() {
+  static const Eigen::Matrix<double, G::kTangentDim, 1> kInverse =
+      plusJacobian<G>(G::identity().coeffs().data()).colwise().squaredNorm().cwiseInverse().transpose();
+  return kInverse;
+}
+
 /// M(x) = d(π(y) ⊖ x)/dy at y = x = (EᵀE)⁻¹ P(x)ᵀ; M(x)·P(x) = I.
 template <class G>
 MinusJacobian<G> minusJacobian(const double* x) {
@@ -219,6 +231,8 @@ MinusJacobian<G> minusJacobian(const double* x) {
   if constexpr (detail::IsRn<G>::value) {
     (void)x;
     return MinusJacobian<G>::Identity();
+  } else if constexpr (detail::kPlusForm<G> != detail::PlusForm::kNone) {
+    return tangentMetricInverseDiagonal<G>().asDiagonal() * plusJacobian<G>(x).transpose();
   } else {
     return tangentMetricInverse<G>() * plusJacobian<G>(x).transpose();
   }
