@@ -2,9 +2,9 @@
 // exp vs the matrix exponential of hat, the adjoint, Jr/Jl relations; constructors and accessors;
 // Map views over raw buffers.
 #include "lie/lie_test_common.hpp"
+#include "support/matrix_exp.hpp"
 
 #include <catch2/catch.hpp>
-#include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
 #include <cmath>
@@ -110,7 +110,7 @@ TEMPLATE_LIST_TEST_CASE("lie: act, compose and exp agree with the matrix form", 
       CHECK(dist(X.inverse().matrix(), X.matrix().inverse()) <= 1e-12);
       // Exp is the matrix exponential of the hat.
       const auto H = G::hat(t);
-      CHECK(dist(X.matrix(), decltype(H)(H.exp())) <= 1e-12);
+      CHECK(dist(X.matrix(), decltype(H)(matrixExp(H))) <= 1e-12);
       CHECK(G::vee(H) == t);
       // Ad(X) τ = vee(X hat(τ) X⁻¹).
       const auto M = X.matrix();

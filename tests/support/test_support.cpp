@@ -2,6 +2,9 @@
 // (library wolfpack_test_support, linked by every test executable).
 #include "support/eigen_string.hpp"
 #include "support/jacobian_check.hpp"
+#include "support/matrix_exp.hpp"
+
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include <algorithm>
 #include <sstream>
@@ -19,6 +22,8 @@ std::string formatMatrix(const Eigen::MatrixXd& m) {
   os << shown.format(fmt);
   return os.str();
 }
+
+Eigen::MatrixXd matrixExp(const Eigen::MatrixXd& A) { return A.exp(); }
 
 namespace detail {
 JacobianComparison compareJacobiansDense(const Eigen::MatrixXd& a, const Eigen::MatrixXd& r, double tol,
