@@ -32,16 +32,16 @@
 //    poll() writes the estimate back.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/solver/ceres/backend_params.hpp>
 #include <wolfpack/solver/ceres/cost_function.hpp>
 #include <wolfpack/solver/ceres/engine_core.hpp>
 #include <wolfpack/solver/ceres/manifold.hpp>
 #include <wolfpack/tree/tree.hpp>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/LU>
 
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -137,10 +137,14 @@ class Engine {
   static std::unique_ptr<::ceres::CostFunction> priorCost(const Block& b) {
     using G = typename Block::Group;
     if (!b.hasPrior()) return nullptr;
+    // The one square-root-information helper (factor/factor.hpp), not Σ⁻¹ then its LLT: the same
+    // cost, and no fixed-size LU + LLT per block size. setPrior refused any Σ it would refuse.
+    const auto W = sqrtInformation(b.prior()->covariance);
+    assert(W && "a block's prior covariance passed setPrior's checks");
+    if (!W) return nullptr;
     PriorFactor<G> f;
     f.mean = b.prior()->mean;
-    const Eigen::Matrix<double, G::kTangentDim, G::kTangentDim> info = b.prior()->covariance.inverse();
-    f.sqrt_info = info.llt().matrixU();
+    f.sqrt_info = *W;
     return std::make_unique<CostFunction<PriorFactor<G>, G>>(f);
   }
 
