@@ -40,12 +40,12 @@
 //     std::deque, a std::list), not in a std::vector that reallocates. Copy values with `value()`.
 #pragma once
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include <optional>
 #include <type_traits>
 
+#include "wolfpack/lie/detail/cholesky.hpp"
 #include "wolfpack/lie/map.hpp"
 
 namespace wolfpack {
@@ -148,8 +148,8 @@ class StateBlock {
     const Scalar scale = covariance.cwiseAbs().maxCoeff();
     if ((covariance - covariance.transpose()).cwiseAbs().maxCoeff() > Scalar(1e-9) * scale)
       return PriorStatus::kNotSymmetric;
-    Eigen::LLT<Covariance> llt(covariance);
-    if (llt.info() != Eigen::Success) return PriorStatus::kNotPositiveDefinite;
+    Covariance L;  // plain loops, not Eigen::LLT: one heavy instantiation per block size (cholesky.hpp)
+    if (!lie::detail::lowerCholesky(covariance, L)) return PriorStatus::kNotPositiveDefinite;
     return PriorStatus::kOk;
   }
 

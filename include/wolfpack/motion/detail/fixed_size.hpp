@@ -2,7 +2,7 @@
 // so that it stays embedded-safe.
 //
 // What: mul(A, B), a fixed-size product evaluated coefficient by coefficient (Eigen's lazyProduct), and
-// lowerSqrtInformation(Q, W), W = L⁻¹ with Q = L Lᵀ (Cholesky), by plain loops over compile-time sizes.
+// lowerSqrtInformation(Q, W), W = L⁻¹ with Q = L Lᵀ (lie/detail/cholesky.hpp), by plain loops over compile-time sizes.
 //
 // Why not Eigen's own: above EIGEN_GEMM_TO_COEFFBASED_THRESHOLD (rows + cols + depth ≥ 20, e.g. 9×9·9×9)
 // a fixed-size `A * B` goes through the blocked GEMM kernel, and Eigen::LLT and triangularView().solve()
@@ -21,9 +21,9 @@
 //  * lowerSqrtInformation reads the lower triangle of Q only (as Eigen::LLT<…, Lower> does).
 #pragma once
 
-#include <Eigen/Core>
+#include <wolfpack/lie/detail/cholesky.hpp>
 
-#include <cmath>
+#include <Eigen/Core>
 
 namespace wolfpack::motion::detail {
 
@@ -40,22 +40,11 @@ Eigen::Matrix<typename A::Scalar, A::RowsAtCompileTime, B::ColsAtCompileTime> mu
 /// positive definite (W zeroed) or W is not finite. Works for any scalar (double, float, Jet).
 template <class S, int N>
 bool lowerSqrtInformation(const Eigen::Matrix<S, N, N>& Q, Eigen::Matrix<S, N, N>& W) {
-  using std::sqrt;
   static_assert(N > 0, "wolfpack::motion::detail::lowerSqrtInformation: fixed size N > 0");
-  Eigen::Matrix<S, N, N> L = Eigen::Matrix<S, N, N>::Zero();
-  for (int j = 0; j < N; ++j) {  // Cholesky, column j (left-looking, as Eigen's unblocked LLT)
-    S d = Q(j, j);
-    for (int k = 0; k < j; ++k) d -= L(j, k) * L(j, k);
-    if (!(d > S(0))) {  // also refuses NaN
-      W.setZero();
-      return false;
-    }
-    L(j, j) = sqrt(d);
-    for (int i = j + 1; i < N; ++i) {
-      S s = Q(i, j);
-      for (int k = 0; k < j; ++k) s -= L(i, k) * L(j, k);
-      L(i, j) = s / L(j, j);
-    }
+  Eigen::Matrix<S, N, N> L;
+  if (!lie::detail::lowerCholesky(Q, L)) {
+    W.setZero();
+    return false;
   }
   W.setZero();
   for (int j = 0; j < N; ++j) {  // forward substitution L W = I, column j
