@@ -1,8 +1,8 @@
 // tests/support/matrix_exp.hpp — the matrix exponential, the oracle of the lie laws test.
 //
-// Defined once in test_support.cpp (Eigen's MatrixFunctions at dynamic size): written inline as
-// H.exp() on each group's fixed-size hat, it instantiated a Padé solver per matrix size (clang
-// -ftime-trace of laws_test: ~2 s of templates for the 2×2 one alone), in every sanitized build.
+// Defined once in test_support.cpp (scaling and squaring of a Taylor series, dynamic size): Eigen's
+// MatrixFunctions H.exp() on each group's fixed-size hat instantiated a Padé solver per matrix size
+// (clang -ftime-trace of laws_test: ~2 s of templates for the 2×2 one alone).
 #pragma once
 
 #include <Eigen/Core>

@@ -4,9 +4,8 @@
 #include "support/jacobian_check.hpp"
 #include "support/matrix_exp.hpp"
 
-#include <unsupported/Eigen/MatrixFunctions>
-
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace wolfpack::test {
@@ -23,7 +22,23 @@ std::string formatMatrix(const Eigen::MatrixXd& m) {
   return os.str();
 }
 
-Eigen::MatrixXd matrixExp(const Eigen::MatrixXd& A) { return A.exp(); }
+Eigen::MatrixXd matrixExp(const Eigen::MatrixXd& A) {
+  // Scaling and squaring: B = A / 2^s with ‖B‖∞ ≤ ½, its Taylor series to 25 terms (remainder below
+  // 1e-30), then s squarings. Plain products, so no MatrixFunctions module (14 s of this TU's compile
+  // under the sanitizers) for an oracle the laws test compares at 1e-12.
+  const double norm = A.cwiseAbs().rowwise().sum().maxCoeff();
+  int s = 0;
+  while (norm > 0.5 * std::ldexp(1.0, s) && s < 1024) ++s;
+  const Eigen::MatrixXd B = A / std::ldexp(1.0, s);
+  Eigen::MatrixXd term = Eigen::MatrixXd::Identity(A.rows(), A.cols());
+  Eigen::MatrixXd sum = term;
+  for (int k = 1; k <= 25; ++k) {
+    term = (term * B) / k;
+    sum += term;
+  }
+  for (int i = 0; i < s; ++i) sum = (sum * sum).eval();
+  return sum;
+}
 
 namespace detail {
 JacobianComparison compareJacobiansDense(const Eigen::MatrixXd& a, const Eigen::MatrixXd& r, double tol,
