@@ -1,5 +1,5 @@
 // wolfpack/tree/tree.hpp — the WOLF tree of one Problem type: storage, bidirectional links,
-// block activation, removal, check(), and the change log a solver back-end mirrors.
+// block activation, removal, the change log a solver back-end mirrors; check() in tree_check.hpp.
 //
 // What: Tree<C> (C = problem::Composition<…>) stores
 //   Hardware   one SensorNode<S> per sensor (its static parameter blocks)
@@ -348,6 +348,31 @@ class Tree {
     return s;
   }
 
+  // --- visiting nodes: the one dispatch from a NodeRef to its typed node ----------------------
+  /// fn(node&) with the node `r` names, typed: FrameT, CaptureT<S>, Feature, FactorT<F>,
+  /// LandmarkT<L> or SensorNodeT<S>; false when it does not exist. Every walk over node kinds
+  /// (ids, existence, blocks, constrained-by lists, check, print) goes through here.
+  template <class Fn>
+  bool visitNode(NodeRef r, Fn&& fn) {
+    switch (r.kind) {
+      case NodeKind::kFrame: return callIf(frame(r.template as<FrameT>()), fn);
+      case NodeKind::kCapture: return withCapture(r, fn);
+      case NodeKind::kFeature: return callIf(feature(r.template as<Feature>()), fn);
+      case NodeKind::kFactor: return visitFactor(r, fn);
+      case NodeKind::kLandmark: return withLandmark(r, fn);
+      case NodeKind::kSensor: {
+        bool found = false;
+        meta::withIndex<kSensors>(r.type, [&](auto s) { fn(sensor<decltype(s)::value>()), found = true; });
+        return found;
+      }
+    }
+    return false;
+  }
+  template <class Fn>
+  bool visitNode(NodeRef r, Fn&& fn) const {
+    return const_cast<Tree*>(this)->visitNode(r, [&](const auto& n) { fn(n); });
+  }
+
   /// f(FactorT<F>&) for a factor ref; false when it does not exist.
   template <class Fn>
   bool visitFactor(NodeRef r, Fn&& fn) {
@@ -355,7 +380,7 @@ class Tree {
     if (r.kind != NodeKind::kFactor) return false;
     meta::withIndex<kNumFactorKinds>(r.type, [&](auto k) {
       using F = meta::At<decltype(k)::value, FactorKinds>;
-      if (auto* n = factor(r.template as<FactorT<F>>())) fn(*n), found = true;
+      found = callIf(factor(r.template as<FactorT<F>>()), fn);
     });
     return found;
   }
@@ -369,9 +394,7 @@ class Tree {
   bool withCapture(NodeRef r, Fn&& fn) {
     bool found = false;
     if (r.kind != NodeKind::kCapture) return false;
-    meta::withIndex<kSensors>(r.type, [&](auto s) {
-      if (auto* c = capture(r.template as<CaptureT<decltype(s)::value>>())) fn(*c), found = true;
-    });
+    meta::withIndex<kSensors>(r.type, [&](auto s) { found = callIf(capture(r.template as<CaptureT<decltype(s)::value>>()), fn); });
     return found;
   }
   template <class Fn>
@@ -379,46 +402,30 @@ class Tree {
     return const_cast<Tree*>(this)->withCapture(r, [&](const auto& c) { fn(c); });
   }
 
+  /// f(LandmarkT<L>&) for a landmark ref of any kind; false when it does not exist.
+  template <class Fn>
+  bool withLandmark(NodeRef r, Fn&& fn) {
+    bool found = false;
+    if (r.kind != NodeKind::kLandmark) return false;
+    meta::withIndex<kNumLandmarkKinds>(r.type, [&](auto k) {
+      using L = meta::At<decltype(k)::value, LandmarkKinds>;
+      found = callIf(landmark(r.template as<LandmarkT<L>>()), fn);
+    });
+    return found;
+  }
+
   /// The node's id (see nodes.hpp); the sensor index for sensors; 0 when it does not exist.
   std::uint32_t idOf(NodeRef r) const {
+    if (r.kind == NodeKind::kSensor) return r.type;
     std::uint32_t id = 0;
-    switch (r.kind) {
-      case NodeKind::kFrame:
-        if (const FrameT* f = frame(r.template as<FrameT>())) id = f->id;
-        break;
-      case NodeKind::kCapture: withCapture(r, [&](const auto& c) { id = c.id; }); break;
-      case NodeKind::kFeature:
-        if (const Feature* f = feature(r.template as<Feature>())) id = f->id;
-        break;
-      case NodeKind::kFactor: visitFactor(r, [&](const auto& n) { id = n.id; }); break;
-      case NodeKind::kLandmark:
-        meta::withIndex<kNumLandmarkKinds>(r.type, [&](auto k) {
-          using L = meta::At<decltype(k)::value, LandmarkKinds>;
-          if (const auto* n = landmark(r.template as<LandmarkT<L>>())) id = n->id;
-        });
-        break;
-      case NodeKind::kSensor: id = r.type; break;
-    }
+    visitNode(r, [&](const auto& n) {
+      if constexpr (requires { n.id; }) id = n.id;
+    });
     return id;
   }
 
   bool exists(NodeRef r) const {
-    switch (r.kind) {
-      case NodeKind::kFrame: return frames_.contains(r.template as<FrameT>());
-      case NodeKind::kCapture: return withCapture(r, [](const auto&) {});
-      case NodeKind::kFeature: return features_.contains(r.template as<Feature>());
-      case NodeKind::kFactor: return visitFactor(r, [](const auto&) {});
-      case NodeKind::kLandmark: {
-        bool found = false;
-        meta::withIndex<kNumLandmarkKinds>(r.type, [&](auto k) {
-          using L = meta::At<decltype(k)::value, LandmarkKinds>;
-          found = landmarks<L>().contains(r.template as<LandmarkT<L>>());
-        });
-        return found;
-      }
-      case NodeKind::kSensor: return r.type < kSensors;
-    }
-    return false;
+    return visitNode(r, [](const auto&) {});
   }
 
   // --- check --------------------------------------------------------------------------------
@@ -457,6 +464,13 @@ class Tree {
     return true;
   }
 
+  // fn(*node) when the pool lookup found one.
+  template <class N, class Fn>
+  static bool callIf(N* node, Fn& fn) {
+    if (node) fn(*node);
+    return node != nullptr;
+  }
+
   template <class BlocksT, class Fn>
   static void visitIn(BlocksT& blocks, std::size_t key, Fn& fn) {
     blocks.forEach([&](auto k, auto, auto& block) {
@@ -468,26 +482,9 @@ class Tree {
   /// fn(StateBlock&, uses&, serial&) for block `key` of `owner` (internal bookkeeping; check/print use it).
   template <class Fn>
   void visitBlockSlot(NodeRef owner, std::size_t key, Fn&& fn) {
-    switch (owner.kind) {
-      case NodeKind::kFrame:
-        if (auto* f = frame(owner.template as<FrameT>())) visitIn(f->blocks, key, fn);
-        return;
-      case NodeKind::kCapture:
-        withCapture(owner, [&](auto& c) { visitIn(c.blocks, key, fn); });
-        return;
-      case NodeKind::kLandmark:
-        meta::withIndex<kNumLandmarkKinds>(owner.type, [&](auto k) {
-          using L = meta::At<decltype(k)::value, LandmarkKinds>;
-          if (auto* n = landmark(owner.template as<LandmarkT<L>>())) visitIn(n->blocks, key, fn);
-        });
-        return;
-      case NodeKind::kSensor:
-        meta::withIndex<kSensors>(owner.type, [&](auto s) { visitIn(sensor<decltype(s)::value>().blocks, key, fn); });
-        return;
-      case NodeKind::kFeature:
-      case NodeKind::kFactor:
-        return;
-    }
+    visitNode(owner, [&](auto& n) {
+      if constexpr (requires { n.blocks; }) visitIn(n.blocks, key, fn);
+    });
   }
   template <class Fn>
   void visitBlockSlot(NodeRef owner, std::size_t key, Fn&& fn) const {
@@ -497,26 +494,9 @@ class Tree {
   /// fn(std::vector<NodeRef>&) on the "constrained by" list of a node that has one.
   template <class Fn>
   void withConstrainedBy(NodeRef owner, Fn&& fn) {
-    switch (owner.kind) {
-      case NodeKind::kFrame:
-        if (auto* f = frame(owner.template as<FrameT>())) fn(f->constrained_by);
-        return;
-      case NodeKind::kCapture:
-        withCapture(owner, [&](auto& c) { fn(c.constrained_by); });
-        return;
-      case NodeKind::kLandmark:
-        meta::withIndex<kNumLandmarkKinds>(owner.type, [&](auto k) {
-          using L = meta::At<decltype(k)::value, LandmarkKinds>;
-          if (auto* n = landmark(owner.template as<LandmarkT<L>>())) fn(n->constrained_by);
-        });
-        return;
-      case NodeKind::kSensor:
-        meta::withIndex<kSensors>(owner.type, [&](auto s) { fn(sensor<decltype(s)::value>().constrained_by); });
-        return;
-      case NodeKind::kFeature:
-      case NodeKind::kFactor:
-        return;
-    }
+    visitNode(owner, [&](auto& n) {
+      if constexpr (requires { n.constrained_by; }) fn(n.constrained_by);
+    });
   }
 
  private:
@@ -540,22 +520,18 @@ class Tree {
 
   bool removeFactor(NodeRef r, bool prune) {
     Handle<Feature> feat;
-    bool found = false;
-    meta::withIndex<kNumFactorKinds>(r.type, [&](auto k) {
-      using F = meta::At<decltype(k)::value, FactorKinds>;
-      FactorT<F>* n = r.kind == NodeKind::kFactor ? factor(r.template as<FactorT<F>>()) : nullptr;
-      if (!n) return;
-      found = true;
-      feat = n->feature;
+    const bool found = visitFactor(r, [&](auto& n) {
+      using F = decltype(n.factor);
+      feat = n.feature;
       for (std::size_t p = 0; p < FactorT<F>::kPlaces; ++p) {
-        visitBlockSlot(n->owner[p], n->key[p], [&](auto&, std::uint32_t& uses, std::uint64_t& serial) {
+        visitBlockSlot(n.owner[p], n.key[p], [&](auto&, std::uint32_t& uses, std::uint64_t& serial) {
           if (--uses == 0) {
             if (!cancelPendingBlock(serial))
-              events_.push_back({Event::Type::kBlockRemoved, serial, n->owner[p], static_cast<std::uint16_t>(n->key[p])});
+              events_.push_back({Event::Type::kBlockRemoved, serial, n.owner[p], static_cast<std::uint16_t>(n.key[p])});
             serial = 0;
           }
         });
-        withConstrainedBy(n->owner[p], [&](std::vector<NodeRef>& by) { detail::eraseRef(by, r); });
+        withConstrainedBy(n.owner[p], [&](std::vector<NodeRef>& by) { detail::eraseRef(by, r); });
       }
       if (!cancelPendingFactor(r)) events_.push_back({Event::Type::kFactorRemoved, 0, r, 0});
       factors<F>().erase(r.template as<FactorT<F>>());
@@ -586,16 +562,12 @@ class Tree {
 
   bool removeCapture(NodeRef r, bool prune) {
     Handle<FrameT> parent;
-    bool found = false;
-    meta::withIndex<kSensors>(r.type, [&](auto s) {
-      constexpr std::size_t S = decltype(s)::value;
-      CaptureT<S>* c = r.kind == NodeKind::kCapture ? capture(r.template as<CaptureT<S>>()) : nullptr;
-      if (!c) return;
-      found = true;
-      parent = c->frame;
-      const std::vector<Handle<Feature>> feats = c->features;
+    const bool found = withCapture(r, [&](auto& c) {
+      constexpr std::size_t S = std::remove_cvref_t<decltype(c)>::kSensor;
+      parent = c.frame;
+      const std::vector<Handle<Feature>> feats = c.features;
       for (const Handle<Feature>& f : feats) removeFeature(f, false);
-      removeConstraining(c->constrained_by);
+      removeConstraining(c.constrained_by);
       std::get<S>(captures_).erase(r.template as<CaptureT<S>>());
     });
     if (!found) return false;
@@ -618,16 +590,11 @@ class Tree {
   }
 
   bool removeLandmark(NodeRef r) {
-    bool found = false;
-    meta::withIndex<kNumLandmarkKinds>(r.type, [&](auto k) {
-      using L = meta::At<decltype(k)::value, LandmarkKinds>;
-      LandmarkT<L>* n = landmark(r.template as<LandmarkT<L>>());
-      if (!n) return;
-      found = true;
-      removeConstraining(n->constrained_by);
+    return withLandmark(r, [&](auto& n) {
+      using L = decltype(n.data);
+      removeConstraining(n.constrained_by);
       landmarks<L>().erase(r.template as<LandmarkT<L>>());
     });
-    return found;
   }
 
   // --- keeping the change log to what a mirror has not seen (the header's comment) ----------
@@ -676,119 +643,6 @@ class Tree {
   bool prune_ = false;
 };
 
-// --- check() -------------------------------------------------------------------------------------
-
-namespace detail {
-inline std::string describe(const NodeRef& r) {
-  static constexpr const char* kNames[] = {"frame", "capture", "feature", "factor", "landmark", "sensor"};
-  return std::string(kNames[static_cast<int>(r.kind)]) + "[" + std::to_string(r.type) + "]#" + std::to_string(r.index) +
-         "/" + std::to_string(r.generation);
-}
-}  // namespace detail
-
-template <class C>
-CheckReport Tree<C>::check() const {
-  CheckReport report;
-  auto fail = [&](std::string what) { report.problems.push_back(std::move(what)); };
-  auto& self = const_cast<Tree&>(*this);
-  // Expected block uses, recomputed from the factors.
-  std::map<std::tuple<NodeKind, std::uint16_t, std::uint32_t, std::uint32_t, std::size_t>, std::uint32_t> uses;
-  auto blockKey = [](const NodeRef& o, std::size_t k) { return std::make_tuple(o.kind, o.type, o.index, o.generation, k); };
-
-  // Trajectory: frames ↔ time index, frames ↔ captures, captures ↔ features.
-  std::size_t indexed = 0;
-  for (const auto& [ns, h] : by_time_) {
-    const FrameT* f = frame(h);
-    if (!f) { fail("time index holds a removed frame at " + std::to_string(ns) + " ns"); continue; }
-    if (f->t.ns() != ns) fail("frame " + detail::describe(ref(h)) + " is indexed at the wrong time");
-    ++indexed;
-  }
-  if (indexed != frames_.size()) fail("time index and frame pool disagree on the number of frames");
-  frames_.forEach([&](Handle<FrameT> h, const FrameT& f) {
-    for (const NodeRef& c : f.captures) {
-      bool back = false;
-      if (!withCapture(c, [&](const auto& cap) { back = cap.frame == h; }))
-        fail(detail::describe(ref(h)) + " lists missing " + detail::describe(c));
-      else if (!back)
-        fail(detail::describe(c) + " does not point back to " + detail::describe(ref(h)));
-    }
-  });
-  [&]<std::size_t... S>(std::index_sequence<S...>) {
-    (std::get<S>(captures_).forEach([&](Handle<CaptureT<S>> h, const CaptureT<S>& c) {
-      const NodeRef me = ref(h);
-      const FrameT* f = frame(c.frame);
-      if (!f) fail(detail::describe(me) + " hangs from a missing frame");
-      else if (std::count(f->captures.begin(), f->captures.end(), me) != 1)
-        fail(detail::describe(me) + " is not listed once by its frame");
-      for (const Handle<Feature>& ft : c.features) {
-        const Feature* feat = feature(ft);
-        if (!feat) fail(detail::describe(me) + " lists a missing feature");
-        else if (!(feat->capture == me)) fail("feature " + detail::describe(ref(ft)) + " does not point back to " + detail::describe(me));
-      }
-    }), ...);
-  }(std::make_index_sequence<kSensors>{});
-  features_.forEach([&](Handle<Feature> h, const Feature& ft) {
-    bool listed = false;
-    if (!withCapture(ft.capture, [&](const auto& c) { listed = std::count(c.features.begin(), c.features.end(), h) == 1; }))
-      fail(detail::describe(ref(h)) + " hangs from a missing capture");
-    else if (!listed)
-      fail(detail::describe(ref(h)) + " is not listed once by its capture");
-    for (const NodeRef& f : ft.factors) {
-      bool back = false;
-      if (!visitFactor(f, [&](const auto& n) { back = n.feature == h; })) fail(detail::describe(ref(h)) + " lists missing " + detail::describe(f));
-      else if (!back) fail(detail::describe(f) + " does not point back to its feature");
-    }
-  });
-
-  // Factors: feature back-link, places, constrained-by back-links.
-  [&]<std::size_t... K>(std::index_sequence<K...>) {
-    (std::get<K>(factors_).forEach([&](auto h, const auto& n) {
-      const NodeRef me = ref(h);
-      const Feature* ft = feature(n.feature);
-      if (!ft) fail(detail::describe(me) + " hangs from a missing feature");
-      else if (std::count(ft->factors.begin(), ft->factors.end(), me) != 1) fail(detail::describe(me) + " is not listed once by its feature");
-      for (std::size_t p = 0; p < n.owner.size(); ++p) {
-        bool found = false;
-        self.visitBlockSlot(n.owner[p], n.key[p], [&](const auto& block, const std::uint32_t&, const std::uint64_t& serial) {
-          found = true;
-          if (block.data() != n.data[p]) fail(detail::describe(me) + " place " + std::to_string(p) + " points at another block than its node's");
-          if (serial == 0 || serial != n.serial[p]) fail(detail::describe(me) + " place " + std::to_string(p) + " uses an inactive or re-activated block");
-        });
-        if (!found) fail(detail::describe(me) + " place " + std::to_string(p) + " names missing " + detail::describe(n.owner[p]));
-        ++uses[blockKey(n.owner[p], n.key[p])];
-        bool listed = false;
-        self.withConstrainedBy(n.owner[p], [&](std::vector<NodeRef>& by) { listed = std::count(by.begin(), by.end(), me) == 1; });
-        if (!listed) fail(detail::describe(n.owner[p]) + " does not list " + detail::describe(me) + " once as constraining it");
-      }
-    }), ...);
-  }(std::make_index_sequence<kNumFactorKinds>{});
-
-  // Every constrained-by entry is a live factor that names the node; every block's use count.
-  auto checkNode = [&](const NodeRef& node, const auto& blocks, const std::vector<NodeRef>& by) {
-    for (const NodeRef& f : by) {
-      bool names = false;
-      if (!visitFactor(f, [&](const auto& n) { names = std::find(n.owner.begin(), n.owner.end(), node) != n.owner.end(); }))
-        fail(detail::describe(node) + " is constrained by missing " + detail::describe(f));
-      else if (!names)
-        fail(detail::describe(node) + " lists " + detail::describe(f) + " which does not constrain it");
-    }
-    for (std::size_t k = 0; k < blocks.uses.size(); ++k) {
-      const auto it = uses.find(blockKey(node, k));
-      const std::uint32_t expected = it == uses.end() ? 0u : it->second;
-      if (blocks.uses[k] != expected)
-        fail(detail::describe(node) + " block " + std::to_string(k) + " counts " + std::to_string(blocks.uses[k]) + " uses, factors say " + std::to_string(expected));
-      if ((blocks.uses[k] > 0) != (blocks.serial[k] != 0)) fail(detail::describe(node) + " block " + std::to_string(k) + " active flag and serial disagree");
-    }
-  };
-  frames_.forEach([&](Handle<FrameT> h, const FrameT& f) { checkNode(ref(h), f.blocks, f.constrained_by); });
-  [&]<std::size_t... S>(std::index_sequence<S...>) {
-    (std::get<S>(captures_).forEach([&](Handle<CaptureT<S>> h, const CaptureT<S>& c) { checkNode(ref(h), c.blocks, c.constrained_by); }), ...);
-    (checkNode(sensorRef(S), std::get<S>(sensors_).blocks, std::get<S>(sensors_).constrained_by), ...);
-  }(std::make_index_sequence<kSensors>{});
-  [&]<std::size_t... L>(std::index_sequence<L...>) {
-    (std::get<L>(landmarks_).forEach([&](auto h, const auto& n) { checkNode(ref(h), n.blocks, n.constrained_by); }), ...);
-  }(std::make_index_sequence<kNumLandmarkKinds>{});
-  return report;
-}
-
 }  // namespace wolfpack::tree
+
+#include <wolfpack/tree/tree_check.hpp>  // Tree::check(), defined apart
