@@ -1,4 +1,4 @@
-wolfpack_add_test(problem_tests SOURCES composition_test.cpp)
+wolfpack_add_test(problem_tests SOURCES composition_test.cpp join_queue_test.cpp)
 
 # The profiler: its own executable, since its test counts heap allocations (counting_allocator.hpp).
 wolfpack_add_test(problem_profiler_tests SOURCES profiler_test.cpp)

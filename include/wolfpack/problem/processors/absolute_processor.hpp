@@ -28,12 +28,12 @@
 #include <wolfpack/meta/fixed_string.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
+#include <wolfpack/problem/join_queue.hpp>
 #include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <concepts>
 #include <cstddef>
@@ -114,37 +114,19 @@ class AbsoluteProcessor {
       join(ctx, kf, t, m);
       return motion::Status::kOk;
     }
-    dropLate(ctx);
-    if (count_ == kPending) {  // the oldest waiting datum gives way
-      std::copy(pending_.begin() + 1, pending_.end(), pending_.begin());
-      --count_;
-      ++stats_.late;
-    }
-    pending_[count_++] = Pending{t, m};
+    stats_.late += waiting_.dropUnjoinable(tree, timeTolerance());
+    if (waiting_.push(t, m)) ++stats_.late;  // the oldest waiting datum gave way
     return motion::Status::kOk;
   }
 
   template <class Ctx>
   void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance) {
-    const Duration tol = std::min(timeTolerance(), other_tolerance);
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < count_; ++i) {
-      if (abs(pending_[i].t - t) <= tol) {
-        ++stats_.keyframes_joined;
-        join(ctx, frame.as<typename Ctx::FrameT>(), pending_[i].t, pending_[i].m);
-      } else {
-        pending_[kept++] = pending_[i];
-      }
-    }
-    count_ = kept;
+    stats_.keyframes_joined += waiting_.takeNear(t, std::min(timeTolerance(), other_tolerance), [&](const auto& e) {
+      join(ctx, frame.as<typename Ctx::FrameT>(), e.t, e.value);
+    });
   }
 
  private:
-  struct Pending {
-    TimeStamp t;
-    Measurement m;
-  };
-
   template <class Ctx>
   bool wantsKeyframe(Ctx& ctx, TimeStamp t) const {
     if (!params_.vote.enabled) return false;
@@ -160,20 +142,6 @@ class AbsoluteProcessor {
   }
 
   template <class Ctx>
-  void dropLate(Ctx& ctx) {
-    const auto* last = ctx.tree().frame(ctx.tree().lastFrame());
-    if (!last) return;
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < count_; ++i) {
-      if (pending_[i].t + timeTolerance() < last->t && !ctx.tree().frameNear(pending_[i].t, timeTolerance()))
-        ++stats_.late;
-      else
-        pending_[kept++] = pending_[i];
-    }
-    count_ = kept;
-  }
-
-  template <class Ctx>
   void join(Ctx& ctx, tree::Handle<typename Ctx::FrameT> kf, TimeStamp t, const Measurement& m) {
     auto& tree = ctx.tree();
     const auto cap = tree.template addCapture<Ctx::kSensor>(kf, t);
@@ -182,8 +150,7 @@ class AbsoluteProcessor {
   }
 
   Params params_;
-  std::array<Pending, kPending> pending_{};
-  std::size_t count_ = 0;
+  JoinQueue<Measurement, kPending> waiting_;  // data with no keyframe near them yet
   TimeStamp last_{};  // the newest accepted datum's stamp
   ProcessorStats stats_;
 };

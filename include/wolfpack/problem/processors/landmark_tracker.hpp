@@ -29,6 +29,7 @@
 #include <wolfpack/meta/fixed_string.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
+#include <wolfpack/problem/join_queue.hpp>
 #include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
@@ -116,36 +117,21 @@ class LandmarkTracker {
       join(ctx, kf, t, obs);
       return motion::Status::kOk;
     }
-    if (pending_.size() == kMaxPending) {
-      pending_.erase(pending_.begin());
-      ++stats_.late;
-    }
-    pending_.push_back(Pending{t, std::vector<Observation>(obs.begin(), obs.end())});
+    if (waiting_.push(t, std::vector<Observation>(obs.begin(), obs.end()))) ++stats_.late;  // the oldest gave way
     return motion::Status::kOk;
   }
 
   template <class Ctx>
   void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance) {
     const Duration tol = std::min(timeTolerance(), other_tolerance);
-    for (auto it = pending_.begin(); it != pending_.end();) {
-      if (abs(it->t - t) <= tol) {
-        ++stats_.keyframes_joined;
-        join(ctx, frame.as<typename Ctx::FrameT>(), it->t, std::span<const Observation>(it->obs));
-        it = pending_.erase(it);
-      } else if (it->t + tol < t) {  // older than this keyframe and not joined: never will be
-        ++stats_.late;
-        it = pending_.erase(it);
-      } else {
-        ++it;
-      }
-    }
+    stats_.keyframes_joined += waiting_.takeNear(t, tol, [&](const auto& e) {
+      join(ctx, frame.as<typename Ctx::FrameT>(), e.t, std::span<const Observation>(e.value));
+    });
+    // Older than this keyframe and not joined: never will be.
+    stats_.late += waiting_.dropIf([&](const auto& e) { return e.t + tol < t; });
   }
 
  private:
-  struct Pending {
-    TimeStamp t;
-    std::vector<Observation> obs;
-  };
 
   template <class Ctx>
   tree::NodeRef find(Ctx& ctx, int id) {
@@ -194,7 +180,7 @@ class LandmarkTracker {
   }
 
   Params params_;
-  std::vector<Pending> pending_;
+  JoinQueue<std::vector<Observation>, kMaxPending> waiting_;  // observations with no keyframe near them yet
   std::unordered_map<int, tree::NodeRef> ids_;
   std::size_t created_ = 0;
   ProcessorStats stats_;

@@ -42,6 +42,7 @@
 #include <wolfpack/meta/fixed_string.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
+#include <wolfpack/problem/join_queue.hpp>
 #include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/state_key.hpp>
 #include <wolfpack/state/time_stamp.hpp>
@@ -130,50 +131,23 @@ class LoopCloser {
       join(ctx, kf, t, d);
       return motion::Status::kOk;
     }
-    dropLate(ctx);
-    if (pending_.size() == kPending) {  // the oldest waiting datum gives way
-      pending_.erase(pending_.begin());
-      ++stats_.late;
-    }
-    pending_.push_back(Pending{t, d});
+    stats_.late += waiting_.dropUnjoinable(ctx.tree(), timeTolerance());
+    if (waiting_.push(t, d)) ++stats_.late;  // the oldest waiting datum gave way
     return motion::Status::kOk;
   }
 
   template <class Ctx>
   void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance) {
-    const Duration tol = std::min(timeTolerance(), other_tolerance);
-    for (auto it = pending_.begin(); it != pending_.end();) {
-      if (abs(it->t - t) <= tol) {
-        ++stats_.keyframes_joined;
-        const Pending p = *it;
-        it = pending_.erase(it);
-        join(ctx, frame.as<typename Ctx::FrameT>(), p.t, p.d);
-      } else {
-        ++it;
-      }
-    }
+    stats_.keyframes_joined += waiting_.takeNear(t, std::min(timeTolerance(), other_tolerance), [&](const auto& e) {
+      join(ctx, frame.as<typename Ctx::FrameT>(), e.t, e.value);
+    });
   }
 
  private:
-  struct Pending {
-    TimeStamp t;
-    Datum d;
-  };
   struct Entry {
     tree::NodeRef frame;
     Datum d;
   };
-
-  template <class Ctx>
-  void dropLate(Ctx& ctx) {
-    const auto* last = ctx.tree().frame(ctx.tree().lastFrame());
-    if (!last) return;
-    const auto old = std::remove_if(pending_.begin(), pending_.end(), [&](const Pending& p) {
-      return p.t + timeTolerance() < last->t && !ctx.tree().frameNear(p.t, timeTolerance());
-    });
-    stats_.late += static_cast<std::size_t>(std::distance(old, pending_.end()));
-    pending_.erase(old, pending_.end());
-  }
 
   // How many keyframes of the trajectory lie after `older` up to and including `newer` (both exist).
   template <class Tree, class FrameT>
@@ -234,7 +208,7 @@ class LoopCloser {
   }
 
   Params params_;
-  std::vector<Pending> pending_;
+  JoinQueue<Datum, kPending> waiting_;  // data with no keyframe near them yet
   std::vector<Entry> database_;  // in the order data joined their keyframes
   ProcessorStats stats_;
   LoopClosureStats closure_stats_;

@@ -41,6 +41,7 @@
 #include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
 #include <wolfpack/motion/status.hpp>
+#include <wolfpack/problem/join_queue.hpp>
 #include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
@@ -109,12 +110,9 @@ class MotionProcessor {
     }
     if (s != motion::Status::kOk) return refuse(s);
     ++stats_.processed;
-    while (pending_count_ > 0 && pending_[0].t <= pre_.last()) {
-      const Pending p = pending_[0];
-      std::copy(pending_.begin() + 1, pending_.begin() + pending_count_, pending_.begin());
-      --pending_count_;
-      if (ctx.tree().exists(p.frame)) closeAt(ctx, p.frame, p.t);
-    }
+    ahead_.takeThrough(pre_.last(), [&](const auto& e) {
+      if (ctx.tree().exists(e.value)) closeAt(ctx, e.value, e.t);
+    });
     if (vote()) {
       ++stats_.keyframes_voted;
       // Never within reach of the origin: a time_tolerance longer than the buffer's span reused the
@@ -138,12 +136,10 @@ class MotionProcessor {
       return;
     }
     if (t > pre_.last() + timeTolerance()) {  // ahead of our data: split when the data gets there
-      if (pending_count_ < pending_.size()) {
-        pending_[pending_count_++] = Pending{t, frame};
-        std::sort(pending_.begin(), pending_.begin() + pending_count_, [](const Pending& a, const Pending& b) { return a.t < b.t; });
-      } else {
+      if (ahead_.full())
         ++stats_.late;
-      }
+      else
+        ahead_.push(t, frame);
       return;
     }
     ++stats_.keyframes_joined;
@@ -184,10 +180,6 @@ class MotionProcessor {
   }
 
  private:
-  struct Pending {
-    TimeStamp t;
-    tree::NodeRef frame;
-  };
 
   motion::Status refuse(motion::Status s) {
     ++stats_.refused;
@@ -257,8 +249,8 @@ class MotionProcessor {
     ++stats_.restarts;
     if (pre_.size() > 0)
       if (const auto kf = ctx.createKeyframe(pre_.last(), timeTolerance())) closeAt(ctx, Ctx::TreeT::ref(kf), ctx.tree().frame(kf)->t);
-    stats_.late += pending_count_;
-    pending_count_ = 0;
+    stats_.late += ahead_.size();
+    ahead_.clear();
     const Calib carried = currentCalib(ctx);
     if (const auto kf = ctx.createKeyframe(t, timeTolerance())) startAt(ctx, Ctx::TreeT::ref(kf), ctx.tree().frame(kf)->t, &carried);
   }
@@ -349,8 +341,7 @@ class MotionProcessor {
   Preintegrator scratch_;  // the first half of a split (a member: buffers are large)
   tree::NodeRef origin_frame_;
   tree::NodeRef origin_capture_;
-  std::array<Pending, 8> pending_{};
-  std::size_t pending_count_ = 0;
+  JoinQueue<tree::NodeRef, 8> ahead_;  // keyframes ahead of our data: closed when the data reaches them
   ProcessorStats stats_;
 };
 
