@@ -194,9 +194,35 @@ class Problem {
     using TreeT = Problem::TreeT;
     using FrameT = Problem::FrameT;
 
+    using SensorT = meta::At<kSensor, typename Composition::Sensors>;
+    using DynamicKeys = typename SensorT::Policy::DynamicKeys;  // this sensor's per-capture blocks
+    using StaticKeys = typename SensorT::Policy::StaticKeys;    // its per-sensor blocks
+    using CaptureT = typename TreeT::template CaptureT<kSensor>;
+
     explicit Context(Problem& problem) : problem_(problem) {}
     TreeT& tree() { return problem_.tree_; }
     const TreeT& tree() const { return problem_.tree_; }
+
+    // This sensor's part of the tree, without the `typename`/`.template` of a dependent tree type.
+    /// This sensor's capture at keyframe kf, stamped t.
+    tree::Handle<CaptureT> addCapture(tree::Handle<FrameT> kf, TimeStamp t) { return tree().template addCapture<kSensor>(kf, t); }
+    /// A factor of this sensor on feature feat (Tree::addFactor: null when a place cannot be resolved).
+    template <class F>
+    auto addFactor(tree::Handle<tree::Feature> feat, F f, const tree::Links<F, FrameT>& links, tree::Loss loss = {}) {
+      return tree().template addFactor<kSensor>(feat, std::move(f), links, loss);
+    }
+    /// This sensor's node (its static parameter blocks).
+    auto& sensor() { return tree().template sensor<kSensor>(); }
+    const auto& sensor() const { return tree().template sensor<kSensor>(); }
+    /// This sensor's capture behind a ref (null when it is gone).
+    CaptureT* capture(tree::NodeRef r) { return tree().capture(r.template as<CaptureT>()); }
+    /// The keyframe behind a ref (null when it is gone) and its typed handle.
+    FrameT* frame(tree::NodeRef r) { return tree().frame(frameHandle(r)); }
+    const FrameT* frame(tree::NodeRef r) const { return tree().frame(frameHandle(r)); }
+    static tree::Handle<FrameT> frameHandle(tree::NodeRef r) { return r.template as<FrameT>(); }
+    /// The ref of any node handle of this tree.
+    template <class H>
+    static tree::NodeRef ref(H h) { return TreeT::ref(h); }
     /// The keyframe at t (made now if none lies within `tolerance`): guessed, broadcast, managed.
     tree::Handle<FrameT> createKeyframe(TimeStamp t, Duration tolerance) {
       return problem_.template createKeyframe<P>(t, tolerance);

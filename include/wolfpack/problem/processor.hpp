@@ -14,12 +14,22 @@
 // (asserted by the Problem for each processor) makes that a compile error that prints the
 // signature. Processors count what they did in ProcessorStats; KeyframeVote is the shared
 // keyframe-vote parameter block.
+// What a processor sees, Ctx (Problem::Context, problem.hpp): ctx.tree(); ctx.createKeyframe(t, tol);
+// its own sensor's part without `typename`/`.template`: ctx.addCapture(kf, t),
+// ctx.addFactor(feat, f, links, loss), ctx.sensor(), ctx.capture(ref), ctx.frame(ref),
+// ctx.frameHandle(ref), ctx.ref(handle), Ctx::DynamicKeys / Ctx::StaticKeys. Data that wait for a
+// keyframe (or keyframes for data) wait in a JoinQueue (join_queue.hpp).
 //
 // Minimal use (a processor that joins other processors' keyframes):
 //   struct MyProcessor {
 //     …
 //     template <class Ctx>
-//     void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance);
+//     void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance) {
+//       waiting_.takeNear(t, std::min(tolerance_, other_tolerance), [&](const auto& e) {
+//         const auto cap = ctx.addCapture(ctx.frameHandle(frame), e.t);
+//         …
+//       });
+//     }
 //   };
 //
 // WARNING

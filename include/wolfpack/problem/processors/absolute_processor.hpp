@@ -122,7 +122,7 @@ class AbsoluteProcessor {
   template <class Ctx>
   void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance) {
     stats_.keyframes_joined += waiting_.takeNear(t, std::min(timeTolerance(), other_tolerance), [&](const auto& e) {
-      join(ctx, frame.as<typename Ctx::FrameT>(), e.t, e.value);
+      join(ctx, ctx.frameHandle(frame), e.t, e.value);
     });
   }
 
@@ -144,9 +144,9 @@ class AbsoluteProcessor {
   template <class Ctx>
   void join(Ctx& ctx, tree::Handle<typename Ctx::FrameT> kf, TimeStamp t, const Measurement& m) {
     auto& tree = ctx.tree();
-    const auto cap = tree.template addCapture<Ctx::kSensor>(kf, t);
-    const auto feat = tree.addFeature(Ctx::TreeT::ref(cap), Policy::vector(m), Policy::covariance(m));
-    tree.template addFactor<Ctx::kSensor>(feat, *Policy::factor(m), {.frames = {kf}}, params_.loss);
+    const auto cap = ctx.addCapture(kf, t);
+    const auto feat = tree.addFeature(ctx.ref(cap), Policy::vector(m), Policy::covariance(m));
+    ctx.addFactor(feat, *Policy::factor(m), {.frames = {kf}}, params_.loss);
   }
 
   Params params_;

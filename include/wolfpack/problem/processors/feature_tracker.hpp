@@ -193,7 +193,7 @@ class FeatureTracker {
         kf = ctx.createKeyframe(t, timeTolerance());
         if (!kf) return motion::Status::kOk;
       }
-      origin_kf_ = Ctx::TreeT::ref(kf);
+      origin_kf_ = ctx.ref(kf);
       detect(in);
       tracker_stats_.tracks_alive = matrix_.snapshot(in.id).size();
       origin_ = in;
@@ -206,7 +206,7 @@ class FeatureTracker {
     if (const auto kf = tree.frameNear(t, timeTolerance())) {
       ++stats_.keyframes_joined;
       dropLast();
-      close(ctx, in, Ctx::TreeT::ref(kf));
+      close(ctx, in, ctx.ref(kf));
       return motion::Status::kOk;
     }
     // (b) the vote: at last, or at incoming when last is the origin.
@@ -218,12 +218,12 @@ class FeatureTracker {
       if (kf) {
         if (at_last) {
           Capture last = *last_;
-          close(ctx, last, Ctx::TreeT::ref(kf));
+          close(ctx, last, ctx.ref(kf));
           trackInto(*origin_, in);  // the tracks just started in last (now the origin)
           tracker_stats_.tracks_alive = matrix_.snapshot(in.id).size();
           last_ = in;
         } else {
-          close(ctx, in, Ctx::TreeT::ref(kf));
+          close(ctx, in, ctx.ref(kf));
         }
         return motion::Status::kOk;
       }
@@ -296,8 +296,7 @@ class FeatureTracker {
   template <class Ctx>
   void close(Ctx& ctx, Capture& c, tree::NodeRef kf_ref) {
     auto& tree = ctx.tree();
-    using FrameT = typename Ctx::FrameT;
-    const auto kf = kf_ref.as<FrameT>();
+    const auto kf = ctx.frameHandle(kf_ref);
     if (tree.exists(origin_kf_) && origin_kf_ != kf_ref) {
       const auto& at_origin = matrix_.snapshot(origin_->id);
       tree::NodeRef cap;
@@ -309,9 +308,9 @@ class FeatureTracker {
           ++stats_.invalid_factors;
           continue;
         }
-        if (cap.null()) cap = Ctx::TreeT::ref(tree.template addCapture<Ctx::kSensor>(kf, c.t));
+        if (cap.null()) cap = ctx.ref(ctx.addCapture(kf, c.t));
         const auto feat = tree.addFeature(cap, Policy::vector(o_c), Policy::covariance(o_c));
-        tree.template addFactor<Ctx::kSensor>(feat, *f, {.frames = {origin_kf_.as<FrameT>(), kf}}, params_.loss);
+        ctx.addFactor(feat, *f, {.frames = {ctx.frameHandle(origin_kf_), kf}}, params_.loss);
         ++tracker_stats_.factors;
       }
     }

@@ -125,7 +125,7 @@ class LandmarkTracker {
   void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance) {
     const Duration tol = std::min(timeTolerance(), other_tolerance);
     stats_.keyframes_joined += waiting_.takeNear(t, tol, [&](const auto& e) {
-      join(ctx, frame.as<typename Ctx::FrameT>(), e.t, std::span<const Observation>(e.value));
+      join(ctx, ctx.frameHandle(frame), e.t, std::span<const Observation>(e.value));
     });
     // Older than this keyframe and not joined: never will be.
     stats_.late += waiting_.dropIf([&](const auto& e) { return e.t + tol < t; });
@@ -142,7 +142,7 @@ class LandmarkTracker {
     }
     tree::NodeRef found;  // a landmark of the initial map, or made by another tracker
     tree.template landmarks<Landmark>().forEach([&](auto h, const auto& n) {
-      if (found.null() && Policy::id(n.data) == id) found = Ctx::TreeT::ref(h);
+      if (found.null() && Policy::id(n.data) == id) found = ctx.ref(h);
     });
     if (!found.null()) ids_[id] = found;
     return found;
@@ -163,19 +163,19 @@ class LandmarkTracker {
   template <class Ctx>
   void join(Ctx& ctx, tree::Handle<typename Ctx::FrameT> kf, TimeStamp t, std::span<const Observation> obs) {
     auto& tree = ctx.tree();
-    const auto cap = tree.template addCapture<Ctx::kSensor>(kf, t);
-    const tree::NodeRef cap_ref = Ctx::TreeT::ref(cap);
+    const auto cap = ctx.addCapture(kf, t);
+    const tree::NodeRef cap_ref = ctx.ref(cap);
     for (const Observation& o : obs) {
       tree::NodeRef lm = find(ctx, Policy::id(o));
       if (lm.null()) {
         const auto h = tree.addLandmark(Policy::makeLandmark(o));
-        Policy::initialize(*tree.frame(kf), tree.template sensor<Ctx::kSensor>(), o, *tree.landmark(h));
-        lm = Ctx::TreeT::ref(h);
+        Policy::initialize(*tree.frame(kf), ctx.sensor(), o, *tree.landmark(h));
+        lm = ctx.ref(h);
         ids_[Policy::id(o)] = lm;
         ++created_;
       }
       const auto feat = tree.addFeature(cap_ref, Policy::vector(o), Policy::covariance(o));
-      tree.template addFactor<Ctx::kSensor>(feat, *Policy::factor(o), {.frames = {kf}, .landmark = lm}, params_.loss);
+      ctx.addFactor(feat, *Policy::factor(o), {.frames = {kf}, .landmark = lm}, params_.loss);
     }
   }
 

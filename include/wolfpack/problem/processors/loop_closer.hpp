@@ -139,7 +139,7 @@ class LoopCloser {
   template <class Ctx>
   void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance) {
     stats_.keyframes_joined += waiting_.takeNear(t, std::min(timeTolerance(), other_tolerance), [&](const auto& e) {
-      join(ctx, frame.as<typename Ctx::FrameT>(), e.t, e.value);
+      join(ctx, ctx.frameHandle(frame), e.t, e.value);
     });
   }
 
@@ -168,7 +168,7 @@ class LoopCloser {
     double best_similarity = 0.0;
     TimeStamp best_t;
     for (const Entry& e : database_) {
-      const auto* past = tree.frame(e.frame.template as<typename Ctx::FrameT>());
+      const auto* past = tree.frame(ctx.frameHandle(e.frame));
       if (past->t >= current->t || keyframesApart(tree, *past, *current) < params_.min_keyframes_apart) continue;
       const double s = Policy::similarity(d, e.d);
       if (!(s >= params_.min_similarity)) continue;
@@ -184,7 +184,7 @@ class LoopCloser {
       }
     }
     if (best) close(ctx, kf, t, d, *best);
-    database_.push_back(Entry{Ctx::TreeT::ref(kf), d});
+    database_.push_back(Entry{ctx.ref(kf), d});
   }
 
   template <class Ctx>
@@ -200,10 +200,9 @@ class LoopCloser {
       return;
     }
     auto& tree = ctx.tree();
-    const auto cap = tree.template addCapture<Ctx::kSensor>(kf, t);
-    const auto feat = tree.addFeature(Ctx::TreeT::ref(cap), Policy::vector(*m), Policy::covariance(*m));
-    tree.template addFactor<Ctx::kSensor>(
-        feat, *f, {.frames = {candidate.frame.template as<typename Ctx::FrameT>(), kf}}, params_.loss);
+    const auto cap = ctx.addCapture(kf, t);
+    const auto feat = tree.addFeature(ctx.ref(cap), Policy::vector(*m), Policy::covariance(*m));
+    ctx.addFactor(feat, *f, {.frames = {ctx.frameHandle(candidate.frame), kf}}, params_.loss);
     ++closure_stats_.closures;
   }
 

@@ -97,7 +97,7 @@ class MotionProcessor {
     if (origin_frame_.null()) [[unlikely]] {
       const auto f = ctx.tree().frameAtOrBefore(t);
       if (!f) return refuse(motion::Status::kNotStarted);
-      startAt(ctx, Ctx::TreeT::ref(f), ctx.tree().frame(f)->t);
+      startAt(ctx, ctx.ref(f), ctx.tree().frame(f)->t);
     }
     if (pre_.size() == 0 && t == pre_.origin()) {  // the datum at the origin carries no motion
       ++stats_.processed;
@@ -118,7 +118,7 @@ class MotionProcessor {
       // Never within reach of the origin: a time_tolerance longer than the buffer's span reused the
       // origin keyframe, closed nothing, and the full buffer then refused the sensor for good.
       const auto kf = ctx.createKeyframe(t, std::min(timeTolerance(), (t - pre_.origin()) / 2));
-      if (kf) closeAt(ctx, Ctx::TreeT::ref(kf), ctx.tree().frame(kf)->t);
+      if (kf) closeAt(ctx, ctx.ref(kf), ctx.tree().frame(kf)->t);
     }
     return motion::Status::kOk;
   }
@@ -150,7 +150,7 @@ class MotionProcessor {
   bool initialGuess(Ctx& ctx, tree::NodeRef frame, TimeStamp t) {
     State x;
     if (!state(ctx, t, x)) return false;
-    auto* f = ctx.tree().frame(frame.as<typename Ctx::FrameT>());
+    auto* f = ctx.frame(frame);
     if (!f) return false;
     writeState(*f, x);
     return true;
@@ -159,7 +159,7 @@ class MotionProcessor {
   /// x_t = x_origin ⊞ Δ̄ at the last sample at or before t (the newest one for t beyond it).
   template <class Ctx>
   bool state(const Ctx& ctx, TimeStamp t, State& out) const {
-    const auto* f = origin_frame_.null() ? nullptr : ctx.tree().frame(origin_frame_.as<typename Ctx::FrameT>());
+    const auto* f = origin_frame_.null() ? nullptr : ctx.frame(origin_frame_);
     if (!f) return false;
     const State x_origin = readState(*f);
     if (t >= pre_.last()) {
@@ -219,19 +219,14 @@ class MotionProcessor {
     }(static_cast<FrameKeys*>(nullptr));
   }
 
-  template <class Ctx>
-  auto* captureNode(Ctx& ctx, tree::NodeRef c) {
-    return ctx.tree().capture(c.as<typename Ctx::TreeT::template CaptureT<Ctx::kSensor>>());
-  }
-
   // The calibration the next buffer starts with: the origin capture's (dynamic) or the sensor's (static).
   template <class Ctx>
   Calib currentCalib(Ctx& ctx) {
     if constexpr (kDynamicCalib) {
-      if (auto* c = captureNode(ctx, origin_capture_)) return c->blocks.state.template get<CalibKey>().coeffs();
+      if (auto* c = ctx.capture(origin_capture_)) return c->blocks.state.template get<CalibKey>().coeffs();
       return pre_.calibration();
     } else if constexpr (kStaticCalib) {
-      return ctx.tree().template sensor<Ctx::kSensor>().blocks.state.template get<CalibKey>().coeffs();
+      return ctx.sensor().blocks.state.template get<CalibKey>().coeffs();
     } else {
       return Calib();
     }
@@ -248,11 +243,11 @@ class MotionProcessor {
   void restartAfterGap(Ctx& ctx, TimeStamp t) {
     ++stats_.restarts;
     if (pre_.size() > 0)
-      if (const auto kf = ctx.createKeyframe(pre_.last(), timeTolerance())) closeAt(ctx, Ctx::TreeT::ref(kf), ctx.tree().frame(kf)->t);
+      if (const auto kf = ctx.createKeyframe(pre_.last(), timeTolerance())) closeAt(ctx, ctx.ref(kf), ctx.tree().frame(kf)->t);
     stats_.late += ahead_.size();
     ahead_.clear();
     const Calib carried = currentCalib(ctx);
-    if (const auto kf = ctx.createKeyframe(t, timeTolerance())) startAt(ctx, Ctx::TreeT::ref(kf), ctx.tree().frame(kf)->t, &carried);
+    if (const auto kf = ctx.createKeyframe(t, timeTolerance())) startAt(ctx, ctx.ref(kf), ctx.tree().frame(kf)->t, &carried);
   }
 
   // Joins keyframe `frame` at t as the new origin: its capture holds the calibration block (its
@@ -260,12 +255,12 @@ class MotionProcessor {
   template <class Ctx>
   void startAt(Ctx& ctx, tree::NodeRef frame, TimeStamp t, const Calib* carried = nullptr) {
     auto& tree = ctx.tree();
-    const auto cap = tree.template addCapture<Ctx::kSensor>(frame.as<typename Ctx::FrameT>(), t);
+    const auto cap = ctx.addCapture(ctx.frameHandle(frame), t);
     if (!cap) return;
     Calib c = Calib();
     if constexpr (kDynamicCalib) {
       auto& block = tree.capture(cap)->blocks.state.template get<CalibKey>();
-      constexpr std::size_t k = meta::IndexOf<CalibKey, typename meta::At<Ctx::kSensor, typename Ctx::TreeT::Composition::Sensors>::Policy::DynamicKeys>;
+      constexpr std::size_t k = meta::IndexOf<CalibKey, typename Ctx::DynamicKeys>;
       static_cast<void>(ctx.sensorParams().dynamic_params[k].applyTo(block));  // first value, fixed, prior
       if (carried) {
         using G = typename std::remove_reference_t<decltype(block)>::Group;
@@ -277,7 +272,7 @@ class MotionProcessor {
       c = currentCalib(ctx);
     }
     origin_frame_ = frame;
-    origin_capture_ = Ctx::TreeT::ref(cap);
+    origin_capture_ = ctx.ref(cap);
     pre_.reset(t, c);
   }
 
@@ -301,8 +296,8 @@ class MotionProcessor {
       ++stats_.splits;
       // The split shares the sample spanning t: x_origin ⊞ Δ(first part) is a better guess at t
       // than the state at the sample before it, and the new keyframe is not in the solver yet.
-      if (auto* f = ctx.tree().frame(frame.as<typename Ctx::FrameT>()); f && frame.as<typename Ctx::FrameT>() == ctx.tree().lastFrame())
-        if (const auto* o = ctx.tree().frame(origin_frame_.as<typename Ctx::FrameT>())) writeState(*f, scratch_.state(readState(*o)));
+      if (auto* f = ctx.frame(frame); f && ctx.frameHandle(frame) == ctx.tree().lastFrame())
+        if (const auto* o = ctx.frame(origin_frame_)) writeState(*f, scratch_.state(readState(*o)));
       emit(ctx, frame, t, scratch_.result());
     }
   }
@@ -310,27 +305,27 @@ class MotionProcessor {
   template <class Ctx>
   void emit(Ctx& ctx, tree::NodeRef frame, TimeStamp t, const motion::PreintegratedMotion<Model>& m) {
     auto& tree = ctx.tree();
-    const auto cap = tree.template addCapture<Ctx::kSensor>(frame.as<typename Ctx::FrameT>(), t);
+    const auto cap = ctx.addCapture(ctx.frameHandle(frame), t);
     if (!cap) return;
     auto* c = tree.capture(cap);
     if constexpr (kDynamicCalib) {
       auto& block = c->blocks.state.template get<CalibKey>();
       block.setValue(typename std::remove_reference_t<decltype(block)>::Group(m.calib));
-      constexpr std::size_t k = meta::IndexOf<CalibKey, typename meta::At<Ctx::kSensor, typename Ctx::TreeT::Composition::Sensors>::Policy::DynamicKeys>;
+      constexpr std::size_t k = meta::IndexOf<CalibKey, typename Ctx::DynamicKeys>;
       block.setFixed(ctx.sensorParams().dynamic_params[k].fixed);
     }
     c->motion.buffer_size = pre_.size();
     c->motion.delta = m.delta.minus(Model::Delta::identity());
     c->motion.calib = m.calib;
-    const tree::NodeRef cap_ref = Ctx::TreeT::ref(cap);
+    const tree::NodeRef cap_ref = ctx.ref(cap);
     const auto feat = tree.addFeature(cap_ref, m.delta.minus(Model::Delta::identity()), m.covariance);
     const motion::MotionFactor<Model> mf(params_.model, m);
     if (!mf.valid()) {
       ++stats_.invalid_factors;
     } else {
-      tree.template addFactor<Ctx::kSensor>(
-          feat, Factor(mf), {.frames = {origin_frame_.as<typename Ctx::FrameT>(), frame.as<typename Ctx::FrameT>()}, .captures = {origin_capture_, cap_ref}},
-          params_.loss);
+      ctx.addFactor(feat, Factor(mf),
+                    {.frames = {ctx.frameHandle(origin_frame_), ctx.frameHandle(frame)}, .captures = {origin_capture_, cap_ref}},
+                    params_.loss);
     }
     origin_frame_ = frame;
     origin_capture_ = cap_ref;
