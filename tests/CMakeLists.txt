@@ -51,6 +51,17 @@ if(WOLFPACK_UNIT_TESTS)
     endif()
   endforeach()
 
+  # The documentation's code is test code: every header's "Minimal use" block and every README cpp
+  # block is, word for word, a `// doc-snippet:` region of a unit test (compiled and run there), or
+  # its file is listed in docs/uncovered_snippets.txt (cmake/check_doc_snippets.cmake). The checker is
+  # tried on a drifted copy too: it must name the snippet that no longer matches.
+  add_test(NAME "docs: every documented snippet is a compiled test, word for word"
+           COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_snippets.cmake)
+  add_test(NAME "docs: the snippet check names a snippet that drifted from its header"
+           COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/docs/drifted -P ${PROJECT_SOURCE_DIR}/cmake/check_doc_snippets.cmake)
+  set_tests_properties("docs: the snippet check names a snippet that drifted from its header" PROPERTIES
+                       PASS_REGULAR_EXPRESSION "tests/drift_test.cpp:4: this snippet is not one of")
+
   # Each plugin's own tests (plugins/CMakeLists.txt): plugins/<name>/tests/*.cpp → plugin_<name>_tests.
   get_property(_plugins GLOBAL PROPERTY WOLFPACK_PLUGINS)
   foreach(_plugin IN LISTS _plugins)

@@ -22,18 +22,19 @@ foreach(_case ${_cf_cases})
   set_tests_properties("problem: compile-fail ${_name}" PROPERTIES LABELS compile-fail)
 endforeach()
 
-# The whole Problem with the test plugins and the Ceres back-end.
+# The whole Problem with the test plugins and the Ceres back-end, and its parameters from JSON
+# (problem_json.hpp) read into the hello world's Problem type and run, with the README's and the
+# problem headers' snippets (problem_json_test.cpp). One executable, one unity TU: they instantiate
+# the same hello-world Problem (under both sanitizers 104 + 62 s of CPU apart, 141 s together).
 if(TARGET wolfpack::ceres)
-  wolfpack_add_test(problem_solve_tests SOURCES problem_test.cpp imu_bias_test.cpp faults_test.cpp
-                    LIBS wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_range_bearing wolfpack::plugin_absolute
-                         wolfpack::plugin_imu)
-endif()
-
-# Parameters from JSON (problem_json.hpp), read into the hello world's Problem type and run.
-if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
-  wolfpack_add_test(problem_json_tests SOURCES problem_json_test.cpp
-                    LIBS wolfpack::json wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_range_bearing
-                         wolfpack::plugin_absolute)
+  set(_solve_sources problem_test.cpp imu_bias_test.cpp faults_test.cpp)
+  set(_solve_libs wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_range_bearing wolfpack::plugin_absolute
+                  wolfpack::plugin_imu)
+  if(TARGET wolfpack::json)
+    list(APPEND _solve_sources problem_json_test.cpp)
+    list(APPEND _solve_libs wolfpack::json)
+  endif()
+  wolfpack_add_test(problem_solve_tests SOURCES ${_solve_sources} LIBS ${_solve_libs})
 endif()
 
 # The threaded back-end, alone in its executable so CI's ThreadSanitizer build compiles only it.

@@ -1,15 +1,19 @@
 // A Problem type's parameters from JSON (problem_json.hpp): a whole file equals the hand-filled
 // hello world, every rejection is asserted word for word, and the initial map reaches the tree.
+#include "support/temp_files.hpp"
 #include "support/time.hpp"
 
 #include "problem/hello_world.hpp"
 
 #include <wolfpack/problem/problem_json.hpp>
 #include <wolfpack/solver/ceres/backend_params_json.hpp>
+#include <wolfpack/tree/tree_dot.hpp>
+#include <wolfpack/tree/tree_io.hpp>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <string>
 
 #include "params/error_text.hpp"
@@ -552,6 +556,84 @@ TEST_CASE("problem json: solver settings that would make every solve fail or do 
   p = {};
   p.max_iterations = -1;
   CHECK_THROWS_WITH(ceres_backend::EngineCore(p), Catch::Contains("max_num_iterations"));
+}
+
+// The README's Problem and the problem headers' "Minimal use" blocks, compiled and run: the text
+// between the markers is the documentation's (cmake/check_doc_snippets.cmake compares them).
+TEST_CASE("doc snippets: README's Problem, problem.hpp, problem_json.hpp, health.hpp, tree_io.hpp, tree_dot.hpp",
+          "[docs]") {
+  const std::string json_file = writeTemp("wolfpack_doc_snippet_hello.json", kHello);
+  const std::string dot_file = std::filesystem::temp_directory_path().string() + "/wolfpack_doc_snippet.dot";
+  const TimeStamp t = TimeStamp::fromSeconds(0.0);
+  const double dx = 0.0, dy = 0.0, dtheta = 0.0;  // the first datum: the origin
+  const std::vector<RangeBearingObservation> obs = World().observe(0.0);
+  REQUIRE(obs.size() >= 2);
+  {
+    // doc-snippet: README.md
+    using Estimator = Problem<Space2d,
+                              Sensor<"odom", Odom2dSensor, Odom2dProcessor>,
+                              Sensor<"rb", RangeBearingSensor, RangeBearingProcessor>,
+                              Sensor<"fix", AbsoluteSensor, AbsolutePoseProcessor<Space2d>>,
+                              SlidingWindow, CeresBackend>;
+    Estimator est(loadProblemParams<Estimator>(json_file));               // parameters only (examples/hello_wolfpack.json)
+    est.process<"odom">(t, Eigen::Vector3d(dx, dy, dtheta));               // dispatch by name, at compile time
+    est.process<"rb">(t, std::span<const RangeBearingObservation>(obs));
+    SolveReport r = est.solve();
+    tree::print(std::cout, est.tree(), {.depth = 4, .states = true});
+    std::cout << describe(est.health());  // every datum per processor: ok, refused (by status), late, not made
+    // doc-snippet-end
+    CHECK(r.solved);
+    CHECK(est.tree().numFrames() == 1);
+    CHECK(est.tree().landmarks<PointLandmark2d>().size() == obs.size());
+    CHECK(est.health().clean());
+
+    // doc-snippet: include/wolfpack/problem/health.hpp
+    std::cout << describe(est.health());
+    if (!est.health().clean()) std::cerr << "something was refused, dropped or not made\n";
+    // doc-snippet-end
+    // doc-snippet: include/wolfpack/tree/tree_io.hpp
+    tree::print(std::cout, est.tree(), {.depth = 4, .states = true});
+    // doc-snippet-end
+    {
+      // doc-snippet: include/wolfpack/tree/tree_dot.hpp
+      std::ofstream f(dot_file);
+      tree::writeDot(f, est.tree(), {.states = true});       // then: dot -Tsvg graph.dot > graph.svg
+      // doc-snippet-end
+    }
+    CHECK(readAll(dot_file).starts_with("graph wolf {"));
+    std::filesystem::remove(dot_file);
+  }
+  {
+    using Estimator = hello::EstimatorWith<SlidingWindow>;  // the README's type, spelled as problem.hpp does
+    Estimator::Params params = loadProblemParams<Estimator>(json_file);
+    // doc-snippet: include/wolfpack/problem/problem.hpp
+    using Estimator = Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dProcessor>,
+                              Sensor<"rb", RangeBearingSensor, RangeBearingProcessor>,
+                              Sensor<"fix", AbsoluteSensor, AbsolutePoseProcessor<Space2d>>, SlidingWindow,
+                              CeresBackend>;
+    Estimator est(params);                                     // Estimator::Params (from JSON: problem_json.hpp)
+    est.process<"odom">(t, Eigen::Vector3d(dx, dy, dtheta));   // compile-time dispatch by name
+    SolveReport r = est.solve();
+    tree::print(std::cout, est.tree(), {.depth = 4});      // tree_io.hpp
+    // doc-snippet-end
+    static_assert(std::is_same_v<Estimator, hello::EstimatorWith<SlidingWindow>>);
+    CHECK_FALSE(r.solved);  // one datum: no factor yet, nothing to solve, and the report says so
+    CHECK(est.tree().numFrames() == 1);
+    est.process<"odom">(t + Duration::fromSeconds(1.0), Eigen::Vector3d(1.0, 0.0, 0.0));
+    CHECK(est.solve().solved);
+    CHECK(est.tree().numFrames() == 2);
+  }
+  {
+    using Estimator = hello::Estimator;
+    // doc-snippet: include/wolfpack/problem/problem_json.hpp
+    #include <wolfpack/problem/problem_json.hpp>
+    Estimator est(loadProblemParams<Estimator>(json_file));   // throws params::Error
+    // or, from a document:  params::Reader root(params::parse(text));
+    //                       auto p = readProblemParams<Estimator>(root);  root.finish();
+    // doc-snippet-end
+    CHECK(est.tree().numFrames() == 0);
+  }
+  std::filesystem::remove(json_file);
 }
 
 }  // namespace wolfpack::test

@@ -7,7 +7,7 @@
 //
 // Minimal use:
 //   using State = wolfpack::lie::Bundle<wolfpack::lie::R3d, wolfpack::lie::SO3d>;
-//   State x(wolfpack::lie::R3d(p), wolfpack::lie::SO3d(q));
+//   State x{wolfpack::lie::R3d(p), wolfpack::lie::SO3d(q)};         // braces: a variable, not a function
 //   State y = x.plus(delta);                            // delta: 6-vector (δp, δθ)
 //   Eigen::Vector3d p_y = y.element<0>().translation(); // element<I>() is a Map view
 //

@@ -9,7 +9,8 @@
 //
 // Minimal use:
 //   motion::NavState<double> x = motion::NavState<double>::identity();
-//   Eigen::Matrix<double, 9, 1> tau = ...;   // (τ_p, τ_v, τ_θ)
+//   Eigen::Matrix<double, 9, 1> tau;         // (τ_p, τ_v, τ_θ)
+//   tau << 1, 0, 0, 0.5, 0, 0, 0, 0, 0.1;
 //   auto y = x.plus(tau);                    // y.minus(x) == tau
 //
 // Invariants: R holds a unit quaternion / unit complex number (the lie types keep it).

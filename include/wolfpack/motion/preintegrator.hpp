@@ -12,11 +12,13 @@
 // results compose with join().
 //
 // Minimal use:
-//   motion::Preintegrator<motion::Imu, double> pre(motion::Imu<double>(params));
+//   motion::Preintegrator<motion::Imu, double> pre{motion::Imu<double>(params)};
 //   pre.reset(t_keyframe, bias);
 //   for (auto& [t, u] : samples)
 //     if (auto s = pre.integrate(t, u); s != motion::Status::kOk) handle(s);
-//   auto x_now = pre.state(x_keyframe, pre.last());
+//   auto x_now = pre.state(x_keyframe);                      // x_keyframe ⊞ Δ̄, at the last sample
+//   motion::NavState<double> x_t;
+//   if (pre.state(x_keyframe, t_query, x_t) != motion::Status::kOk) handle(motion::Status::kOutOfRange);
 //   motion::PreintegratedMotion<motion::Imu<double>> m = pre.result();
 //
 // Sample convention (as WOLF): the sample u_k stamped t_k is applied over (t_{k−1}, t_k] — the first

@@ -9,7 +9,7 @@
 //
 // Minimal use:
 //   std::cout << describe(est.health());
-//   if (!est.health().clean()) …   // something was refused, dropped or not made
+//   if (!est.health().clean()) std::cerr << "something was refused, dropped or not made\n";
 //
 // Invariants: statuses[s] counts the calls of process<>() on that processor that returned s (the
 // Problem counts them, so every processor is covered); stats are the processor's own

@@ -19,11 +19,12 @@
 //
 // Minimal use:
 //   using Estimator = Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dProcessor>,
+//                             Sensor<"rb", RangeBearingSensor, RangeBearingProcessor>,
 //                             Sensor<"fix", AbsoluteSensor, AbsolutePoseProcessor<Space2d>>, SlidingWindow,
 //                             CeresBackend>;
-//   Estimator est(params);                                 // Estimator::Params (from JSON: problem_json.hpp)
-//   est.process<"odom">(t, Eigen::Vector3d(dx, dy, dθ));   // compile-time dispatch by name
-//   est.solve();
+//   Estimator est(params);                                     // Estimator::Params (from JSON: problem_json.hpp)
+//   est.process<"odom">(t, Eigen::Vector3d(dx, dy, dtheta));   // compile-time dispatch by name
+//   SolveReport r = est.solve();
 //   tree::print(std::cout, est.tree(), {.depth = 4});      // tree_io.hpp
 //
 // Invariants: per-sample processing allocates nothing unless a keyframe is made; every tree change

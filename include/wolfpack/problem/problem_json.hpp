@@ -52,7 +52,7 @@
 //
 // Minimal use:
 //   #include <wolfpack/problem/problem_json.hpp>
-//   Estimator est(loadProblemParams<Estimator>("hello.json"));   // throws params::Error
+//   Estimator est(loadProblemParams<Estimator>(json_file));   // throws params::Error
 //   // or, from a document:  params::Reader root(params::parse(text));
 //   //                       auto p = readProblemParams<Estimator>(root);  root.finish();
 //

@@ -17,7 +17,7 @@
 //   lie::SO3d R = R_w_b.value();                        // a copy
 //   lie::Map<lie::SO3d> m = R_w_b.map();                // a view of the same storage
 //   solver.addParameterBlock(R_w_b.data(), R_w_b.kAmbientDim);
-//   if (R_w_b.setPrior(lie::SO3d::identity(), 0.01 * Eigen::Matrix3d::Identity()) != PriorStatus::kOk) …
+//   if (R_w_b.setPrior(lie::SO3d::identity(), 0.01 * Eigen::Matrix3d::Identity()) != PriorStatus::kOk) return;
 //   R_w_b.fix();
 //
 // Invariants

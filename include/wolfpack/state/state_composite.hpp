@@ -11,13 +11,13 @@
 // Minimal use
 // -----------
 //   using Frame = StateComposite<Space3d, key::P, key::O, key::V>;    // tangent: [δp(3) δθ(3) δv(3)]
-//   Frame x(lie::R3d(p), lie::SO3d(q), lie::R3d(v));
+//   Frame x{lie::R3d(p), lie::SO3d(q), lie::R3d(v)};
 //   x.get<key::O>().plus(dtheta);                      // one block
 //   x.get<"V">().fix();                                // by name
 //   Frame::Tangent d = x.minus(y);                     // x ⊖ y, 9-vector
 //   x.plus(d);                                         // every block, its segment of d
 //   static_assert(Frame::kTangentOffset<key::V> == 6);
-//   x.forEachBlock([&](auto key, auto& block) { solver.add(block.data(), block.kAmbientDim); });
+//   x.forEachBlock([&](auto /*key*/, auto& block) { solver.add(block.data(), block.kAmbientDim); });
 //
 // Invariants
 // ----------

@@ -13,9 +13,9 @@
 //   TimeStamp t1 = t0 + Duration::fromMilliseconds(10);
 //   Duration dt = t1 - t0;                                // 10 ms; t0 - t1 is -10 ms
 //   double dt_s = dt.seconds();                           // 0.01, for the integrator
-//   if (abs(t1 - t) <= tolerance) …
+//   bool same = abs(t1 - t) <= tolerance;                 // stamps compare within a tolerance
 //   std::cout << t1;                                      // "1.510000000" (state/time_stamp_io.hpp)
-//   secondsText(t1).view();                               // the same text, without iostream
+//   SecondsText text = secondsText(t1);                   // the same text, without iostream: text.view()
 //
 // Invariants
 // ----------

@@ -8,10 +8,11 @@
 // at a steady rate (a sliding window) keeps a flat memory footprint.
 //
 // Minimal use:
-//   tree::Pool<Frame> frames;
-//   tree::Handle<Frame> h = frames.emplace(t, …);   // constructs in place
-//   if (Frame* f = frames.get(h)) …;                  // nullptr once erased
-//   frames.forEach([](tree::Handle<Frame> h, Frame& f) { … });   // in slot order
+//   tree::Pool<Item> items;
+//   tree::Handle<Item> h = items.emplace(1.5, "a");   // constructs Item(1.5, "a") in place
+//   if (Item* it = items.get(h)) it->value = 2.0;     // nullptr once erased
+//   items.forEach([](tree::Handle<Item>, Item& it) { it.seen = true; });   // in slot order
+//   items.erase(h);                                   // h and its copies are stale now
 //
 // Invariants: get(h) != nullptr ⇔ h was returned by emplace() and not erased since; the address of
 // a live object never changes; size() is the number of live objects.

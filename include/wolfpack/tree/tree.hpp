@@ -16,12 +16,12 @@
 // is never drained keeps a log the size of its live content, not of its history.
 //
 // Minimal use (the Problem does this for its processors):
-//   tree::Tree<C> tree;
-//   auto kf = tree.addFrame(t);
-//   auto cap = tree.addCapture<0>(kf, t);
+//   tree::Tree<C> tree;                                  // C: a Composition (problem/composition.hpp)
+//   auto kf0 = tree.addFrame(t0), kf1 = tree.addFrame(t1);
+//   auto cap = tree.addCapture<0>(kf1, t1);              // sensor 0's data at kf1
 //   auto feat = tree.addFeature(tree.ref(cap), z, cov);
-//   auto fac = tree.addFactor<0>(feat, MyFactor{…}, {.frames = {kf}, .captures = {tree.ref(cap)}});
-//   tree.remove(tree.ref(kf));    // its captures, features, factors, and the factors constraining it
+//   auto fac = tree.addFactor<0>(feat, Between{}, {.frames = {kf0, kf1}});   // Between: one of C's factors
+//   tree.remove(tree.ref(kf0));    // its captures, features, factors, and the factors constraining it
 //   assert(tree.check().ok());
 //
 // Invariants (check() verifies each): every link resolves and has its back-link; a factor's block

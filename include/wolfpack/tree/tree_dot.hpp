@@ -12,7 +12,7 @@
 // Node names are those of print() (tree_io.hpp): kind letter + id, "prior <node> <key>" for priors.
 //
 // Minimal use:
-//   std::ofstream f("graph.dot");
+//   std::ofstream f(dot_file);
 //   tree::writeDot(f, est.tree(), {.states = true});       // then: dot -Tsvg graph.dot > graph.svg
 //
 // Invariants: the output depends only on the tree's content: each section (frames, captures,

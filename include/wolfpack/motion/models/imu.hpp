@@ -9,7 +9,7 @@
 //
 // Minimal use:
 //   motion::ImuParams<double> p;               // EuRoC's ADIS16448 noise figures by default
-//   motion::Preintegrator<motion::Imu, double> pre(motion::Imu<double>(p));
+//   motion::Preintegrator<motion::Imu, double> pre{motion::Imu<double>(p)};
 //   pre.reset(t0, bias);
 //   auto s = pre.integrate(t, u);              // u = (acc, gyro)
 //
