@@ -1,6 +1,7 @@
 // The lie/ headers' "Minimal use" blocks, compiled and run: the text between the markers is the
 // header's (cmake/check_doc_snippets.cmake compares them), the checks after it say what it promises.
 #include <wolfpack/lie/bundle.hpp>
+#include <wolfpack/lie/lie_io.hpp>
 #include <wolfpack/lie/map.hpp>
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/lie/se2.hpp>
@@ -12,6 +13,8 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <iostream>
+#include <sstream>
 
 namespace {
 using namespace wolfpack;
@@ -128,4 +131,16 @@ TEST_CASE("doc snippet: lie/map.hpp", "[lie][docs]") {
   // doc-snippet-end
   CHECK(d.isApprox(tau));
   CHECK(lie::SO3d::exp(tau).coeffs().isApprox(Eigen::Map<const Eigen::Vector4d>(block)));
+}
+
+TEST_CASE("doc snippet: lie/lie_io.hpp", "[lie][docs]") {
+  const lie::SE3d T_w_b(kP, kQ);
+  std::ostringstream captured;
+  std::streambuf* const original = std::cout.rdbuf(captured.rdbuf());
+  // doc-snippet: include/wolfpack/lie/lie_io.hpp
+  #include <wolfpack/lie/lie_io.hpp>
+  std::cout << T_w_b << '\n';
+  // doc-snippet-end
+  std::cout.rdbuf(original);
+  CHECK(captured.str().find("SE3") != std::string::npos);
 }

@@ -63,4 +63,20 @@ TEST_CASE("problem: IMU at rest + absolute pose tracks a known bias to within it
   CHECK(x.v().norm() < 0.05);
 }
 
+// plugins/imu's "Minimal use" block (cmake/check_doc_snippets.cmake compares them), on this file's Problem.
+TEST_CASE("doc snippet: plugins/imu/imu.hpp", "[docs]") {
+  E est(imupose::params<E>());
+  imupose::AtRest imu;
+  const imupose::Vector6d first = imu.sample();
+  const Eigen::Vector3d acc = first.head<3>(), gyro = first.tail<3>();
+  const TimeStamp t = TimeStamp::fromSeconds(1.0);
+  // doc-snippet: plugins/imu/include/wolfpack/plugins/imu/imu.hpp
+  using Imu = Sensor<"imu", ImuSensor, ImuProcessor>;
+  est.process<"imu">(t, (Eigen::Matrix<double, 6, 1>() << acc, gyro).finished());
+  // doc-snippet-end
+  static_assert(std::is_same_v<E, Problem<Space3d, Imu, Sensor<"pose", AbsoluteSensor, AbsolutePoseProcessor<Space3d>>, KeepAll, CeresBackend>>);
+  CHECK(est.processorOf<"imu">().stats().processed == 1);
+  CHECK(est.tree().numFrames() == 1);  // the first datum makes the first keyframe
+}
+
 }  // namespace wolfpack::test

@@ -110,3 +110,24 @@ TEST_CASE("join queue: dropIf and dropUnjoinable remove what no keyframe will jo
   CHECK(q.dropUnjoinable(FakeTree{{Frame{at(2.5)}}}, tol) == 1);  // 1.0: older than 2.5 − tol, nothing near
   CHECK(values(q) == std::vector<int>{3});  // 3.0 lies ahead of the newest keyframe: it waits
 }
+
+// The header's "Minimal use" block, compiled and run (cmake/check_doc_snippets.cmake compares them).
+TEST_CASE("doc snippet: problem/join_queue.hpp", "[problem][join][docs]") {
+  using Measurement = double;
+  const TimeStamp t = at(1.001), t_kf = at(1.0);
+  const Measurement m = 4.2;
+  const Duration tol = Duration::fromSeconds(0.005);
+  const int kf = 7;
+  std::size_t late = 0, joined = 0;
+  std::vector<std::pair<int, Measurement>> factors;
+  const auto join = [&](int frame, TimeStamp, Measurement value) { factors.emplace_back(frame, value); };
+  // doc-snippet: include/wolfpack/problem/join_queue.hpp
+  JoinQueue<Measurement, 16> waiting;
+  if (waiting.push(t, m)) ++late;                        // full: the oldest waiting datum gave way
+  joined += waiting.takeNear(t_kf, tol, [&](const auto& e) { join(kf, e.t, e.value); });
+  // doc-snippet-end
+  CHECK(late == 0);
+  CHECK(joined == 1);
+  CHECK(factors == std::vector<std::pair<int, Measurement>>{{7, 4.2}});
+  CHECK(waiting.empty());
+}

@@ -636,4 +636,31 @@ TEST_CASE("doc snippets: README's Problem, problem.hpp, problem_json.hpp, health
   std::filesystem::remove(json_file);
 }
 
+// The 2D plugins' processor blocks, on the hello world (its three sensors are these).
+TEST_CASE("doc snippets: odometry.hpp, range_bearing_processor.hpp, pose_processor.hpp", "[docs]") {
+  Estimator est(hello::params<Estimator>(true));
+  const TimeStamp t = TimeStamp::fromSeconds(0.0);
+  const double dx = 0.0, dy = 0.0, dtheta = 0.0;
+  const Eigen::Vector2d p(0.0, 0.0);
+  const lie::SO2d R = lie::SO2d::identity();
+  const Eigen::Matrix3d cov = Eigen::Vector3d(0.01, 0.01, 0.001).asDiagonal();
+  // doc-snippet: plugins/odometry/include/wolfpack/plugins/odometry/odometry.hpp
+  using Odom = Sensor<"odom", Odom2dSensor, Odom2dProcessor>;
+  est.process<"odom">(t, Eigen::Vector3d(dx, dy, dtheta));
+  // doc-snippet-end
+  // doc-snippet: plugins/range_bearing/include/wolfpack/plugins/range_bearing/range_bearing_processor.hpp
+  using Rb = Sensor<"rb", RangeBearingSensor, RangeBearingProcessor>;
+  std::vector<RangeBearingObservation> obs{{.id = 1, .range = 2.0, .bearing = 0.3}};
+  est.process<"rb">(t, std::span<const RangeBearingObservation>(obs));
+  // doc-snippet-end
+  // doc-snippet: plugins/absolute/include/wolfpack/plugins/absolute/pose_processor.hpp
+  using Fix = Sensor<"fix", AbsoluteSensor, AbsolutePoseProcessor<Space2d>>;
+  est.process<"fix">(t, PoseMeasurement<Space2d>{p, R, cov});
+  // doc-snippet-end
+  static_assert(std::is_same_v<Estimator, Problem<Space2d, Odom, Rb, Fix, KeepAll, CeresBackend>>);
+  CHECK(est.health().clean());
+  CHECK(est.tree().landmarks<PointLandmark2d>().size() == 1);
+  CHECK(est.solve().solved);
+}
+
 }  // namespace wolfpack::test

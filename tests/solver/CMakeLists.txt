@@ -2,7 +2,8 @@
 # conversion (manifold_test), every motion model's cost function against ceres::GradientChecker and
 # the shared checker (motion_cost_test), and real solves: IMU x_j, DiffDrive calibration (solve_test).
 if(TARGET wolfpack::ceres)
-  wolfpack_add_test(solver_tests SOURCES manifold_test.cpp motion_cost_test.cpp solve_test.cpp LIBS wolfpack::ceres)
+  wolfpack_add_test(solver_tests SOURCES manifold_test.cpp motion_cost_test.cpp solve_test.cpp doc_snippets_test.cpp
+                    LIBS wolfpack::ceres)
 else()
   message(WARNING "Ceres not found: the solver/ceres tests are not built")
 endif()

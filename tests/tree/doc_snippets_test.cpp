@@ -2,6 +2,8 @@
 // header's (cmake/check_doc_snippets.cmake compares them), the checks after it say what it promises.
 #include "tree/tree_fixtures.hpp"
 
+#include <wolfpack/factor/factor.hpp>
+#include <wolfpack/lie/map.hpp>
 #include <wolfpack/tree/pool.hpp>
 #include <wolfpack/tree/tree.hpp>
 #include <wolfpack/tree/tree_check.hpp>
@@ -23,9 +25,34 @@ struct Item {
   bool seen = false;
   Item(double v, std::string n) : value(v), name(std::move(n)) {}
 };
+// factor/factor.hpp's block (the layer below the tree; the tree tests compile it).
+// doc-snippet: include/wolfpack/factor/factor.hpp
+struct AbsolutePosition : FactorOn<Space2d, 2, FrameBlock<key::P>> {
+  Eigen::Vector2d z; Eigen::Matrix2d sqrt_info;
+  bool operator()(const lie::Map<const lie::R2d>& p, Residual& r, Jacobian<lie::R2d>* J) const {
+    r = sqrt_info * (p.coeffs() - z);
+    if (J) *J = sqrt_info;
+    return true;
+  }
+};
+// doc-snippet-end
 }  // namespace tree_docs
 
 using namespace tree_docs;
+
+TEST_CASE("doc snippet: factor/factor.hpp", "[tree][docs]") {
+  AbsolutePosition f;
+  f.z = Eigen::Vector2d(1.0, 2.0);
+  f.sqrt_info = Eigen::Matrix2d::Identity() * 10.0;
+  const double at_truth[2] = {1.0, 2.0}, off[2] = {1.1, 2.0};
+  AbsolutePosition::Residual r;
+  AbsolutePosition::Jacobian<lie::R2d> J;
+  REQUIRE(f(lie::Map<const lie::R2d>(at_truth), r, &J));
+  CHECK(r.norm() == 0.0);
+  CHECK(J == f.sqrt_info);
+  REQUIRE(f(lie::Map<const lie::R2d>(off), r, nullptr));
+  CHECK(r.isApprox(Eigen::Vector2d(1.0, 0.0)));
+}
 
 TEST_CASE("doc snippet: tree/tree.hpp and tree/tree_check.hpp", "[tree][docs]") {
   const TimeStamp t0 = TimeStamp::fromSeconds(1.0), t1 = TimeStamp::fromSeconds(2.0);

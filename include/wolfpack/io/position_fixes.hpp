@@ -6,8 +6,8 @@
 // lets another tool's fix set (or this library's synthesized one) be replayed exactly.
 //
 // Minimal use:
-//   std::vector<io::PositionFix> fixes = io::readPositionFixes("fixes.csv");
-//   io::writePositionFixes("fixes.csv", fixes);   // "# t_ns,x,y,z,sigma" + one line each
+//   io::writePositionFixes(path, fixes);   // "# t_ns,x,y,z,sigma" + one line each
+//   std::vector<io::PositionFix> back = io::readPositionFixes(path);   // == fixes
 //
 // Invariants: as every reader here (io/detail/text_lines.hpp): '#' lines and empty lines are
 // comments, and so is a first line `t_ns,x,y,z,sigma` (the column names); any other line has

@@ -9,7 +9,7 @@
 // Minimal use:
 //   std::vector<io::TumPose> gt = io::readTum(dir + "/groundtruth.txt");
 //   Eigen::Vector3d p_w_b = gt[0].T_w_b.translation();
-//   io::writeTum("estimate.txt", poses);          // "# timestamp tx ty tz qx qy qz qw" + one line each
+//   io::writeTum(dir + "/estimate.txt", poses);   // "# timestamp tx ty tz qx qy qz qw" + one line each
 //
 // Invariants
 //  * Reading: lines that are empty or start with '#' are comments; every other line holds exactly 8

@@ -11,10 +11,10 @@
 // Each taken entry is removed before fn sees it, so fn may push or take again (a join that creates
 // a keyframe re-enters the processor's keyframeCreated).
 //
-// Minimal use (AbsoluteProcessor's):
-//   JoinQueue<Measurement, 16> waiting_;
-//   if (waiting_.push(t, m)) ++stats_.late;
-//   stats_.keyframes_joined += waiting_.takeNear(t_kf, tol, [&](const auto& e) { join(ctx, kf, e.t, e.value); });
+// Minimal use (as AbsoluteProcessor does):
+//   JoinQueue<Measurement, 16> waiting;
+//   if (waiting.push(t, m)) ++late;                        // full: the oldest waiting datum gave way
+//   joined += waiting.takeNear(t_kf, tol, [&](const auto& e) { join(kf, e.t, e.value); });
 //
 // Invariants: entries() is sorted by stamp (equal stamps in arrival order); size() <= N.
 #pragma once

@@ -10,7 +10,7 @@
 //
 // Minimal use:
 //   using Odom = Sensor<"odom", Odom2dSensor, Odom2dProcessor>;
-//   est.process<"odom">(t, Eigen::Vector3d(dx, dy, dθ));
+//   est.process<"odom">(t, Eigen::Vector3d(dx, dy, dtheta));
 #pragma once
 
 #include <wolfpack/motion/models/diffdrive.hpp>

@@ -1,0 +1,74 @@
+// The io/ headers' "Minimal use" blocks, compiled and run: the text between the markers is the
+// header's (cmake/check_doc_snippets.cmake compares them), the checks after it say what it promises.
+#include "support/data.hpp"
+#include "support/temp_files.hpp"
+
+#include <wolfpack/io/error.hpp>
+#include <wolfpack/io/euroc.hpp>
+#include <wolfpack/io/position_fixes.hpp>
+#include <wolfpack/io/tum.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace io_docs {
+using namespace wolfpack;
+const std::string kTum = "# timestamp tx ty tz qx qy qz qw\n1.0 1 2 3 0 0 0 1\n2.0 1.5 2 3 0 0 0.0998334 0.9950042\n";
+}  // namespace io_docs
+
+using namespace io_docs;
+
+TEST_CASE("doc snippet: io/euroc.hpp", "[io][docs]") {
+  const std::string dir = test::dataPath("euroc_v1_01_easy");
+  // doc-snippet: include/wolfpack/io/euroc.hpp
+  auto imu = io::readEurocImu(dir + "/mav0/imu0/data.csv");
+  auto gt = io::readEurocGroundTruth(dir + "/groundtruth_V1_01_easy_fullstate_20hz.csv");
+  io::EurocState x = io::interpolate(gt, imu[100].t);
+  // doc-snippet-end
+  CHECK(imu.size() > 100);
+  CHECK(x.t == imu[100].t);
+  CHECK(x.p.allFinite());
+}
+
+TEST_CASE("doc snippet: io/tum.hpp and io/error.hpp", "[io][docs]") {
+  const std::string dir = std::filesystem::path(test::writeTemp("groundtruth.txt", kTum)).parent_path().string();
+  const std::vector<io::TumPose> poses{{TimeStamp::fromSeconds(3.0), lie::SE3d::identity()}};
+  // doc-snippet: include/wolfpack/io/tum.hpp
+  std::vector<io::TumPose> gt = io::readTum(dir + "/groundtruth.txt");
+  Eigen::Vector3d p_w_b = gt[0].T_w_b.translation();
+  io::writeTum(dir + "/estimate.txt", poses);   // "# timestamp tx ty tz qx qy qz qw" + one line each
+  // doc-snippet-end
+  CHECK(gt.size() == 2);
+  CHECK(p_w_b.isApprox(Eigen::Vector3d(1, 2, 3)));
+  CHECK(io::readTum(dir + "/estimate.txt").size() == 1);
+
+  const std::string path = dir + "/wolfpack_no_such_file.txt";
+  std::string logged;
+  const auto log = [&](const char* what) { logged = what; };
+  // doc-snippet: include/wolfpack/io/error.hpp
+  try { auto poses = io::readTum(path); } catch (const io::ReadError& e) { log(e.what()); }
+  // doc-snippet-end
+  CHECK(logged.find("wolfpack_no_such_file.txt") != std::string::npos);
+  std::filesystem::remove(dir + "/groundtruth.txt");
+  std::filesystem::remove(dir + "/estimate.txt");
+}
+
+TEST_CASE("doc snippet: io/position_fixes.hpp", "[io][docs]") {
+  const std::string path = std::filesystem::temp_directory_path().string() + "/wolfpack_doc_fixes.csv";
+  const std::vector<io::PositionFix> fixes{{TimeStamp::fromSeconds(1.0), Eigen::Vector3d(1, 2, 3), 0.5},
+                                           {TimeStamp::fromSeconds(1.2), Eigen::Vector3d(1, 2, 4), 0.5}};
+  // doc-snippet: include/wolfpack/io/position_fixes.hpp
+  io::writePositionFixes(path, fixes);   // "# t_ns,x,y,z,sigma" + one line each
+  std::vector<io::PositionFix> back = io::readPositionFixes(path);   // == fixes
+  // doc-snippet-end
+  REQUIRE(back.size() == fixes.size());
+  for (std::size_t i = 0; i < fixes.size(); ++i) {
+    CHECK(back[i].t == fixes[i].t);
+    CHECK(back[i].p == fixes[i].p);
+    CHECK(back[i].sigma == fixes[i].sigma);
+  }
+  std::filesystem::remove(path);
+}
