@@ -3,7 +3,10 @@
 # The first line of SOURCE says what must happen:
 #   // expect: <text>          the compile must fail and its diagnostics contain <text>
 #   // expect-success: <why>   the compile must succeed (a control for the harness)
-file(STRINGS "${SOURCE}" first LIMIT_COUNT 1)
+# and a second line `// expect: nothing else` asks that <text>'s error be the only one (a misuse the
+# library diagnoses must not bury its message under follow-on errors).
+file(STRINGS "${SOURCE}" head LIMIT_COUNT 2)
+list(GET head 0 first)
 execute_process(COMMAND ${CXX} ${FLAGS} -fsyntax-only "${SOURCE}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(first MATCHES "^// expect-success:")
   if(NOT rc EQUAL 0)
@@ -21,5 +24,16 @@ endif()
 string(FIND "${err}" "${expected}" at)
 if(at EQUAL -1)
   message(FATAL_ERROR "${SOURCE} failed to compile, but without \"${expected}\":\n${err}")
+endif()
+list(LENGTH head _lines)
+if(_lines GREATER 1)
+  list(GET head 1 second)
+  if(second STREQUAL "// expect: nothing else")
+    string(REGEX MATCHALL "error:" _errors "${err}")
+    list(LENGTH _errors _count)
+    if(NOT _count EQUAL 1)
+      message(FATAL_ERROR "${SOURCE} failed with \"${expected}\" but with ${_count} errors, not that one alone:\n${err}")
+    endif()
+  endif()
 endif()
 message(STATUS "failed as expected: ${expected}")

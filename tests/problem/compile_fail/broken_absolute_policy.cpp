@@ -1,4 +1,5 @@
 // expect: wolfpack::AbsoluteProcessor<Name, Policy>: Policy must provide `using Measurement
+// expect: nothing else
 #include <wolfpack/problem/processors/absolute_processor.hpp>
 #include <Eigen/Core>
 #include <optional>

@@ -1,4 +1,5 @@
 // expect: wolfpack::FeatureTracker<Name, Policy>: Policy must provide `using Observation
+// expect: nothing else
 #include <wolfpack/problem/processors/feature_tracker.hpp>
 #include <Eigen/Core>
 #include <optional>

@@ -1,4 +1,5 @@
 // expect: wolfpack::LoopCloser<Name, Policy>: Policy must provide `using Datum
+// expect: nothing else
 #include <wolfpack/problem/processors/loop_closer.hpp>
 #include <Eigen/Core>
 #include <optional>

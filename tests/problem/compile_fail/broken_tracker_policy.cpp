@@ -1,4 +1,5 @@
 // expect: wolfpack::LandmarkTracker<Name, Policy>: Policy must provide `using Observation
+// expect: nothing else
 #include <wolfpack/problem/processors/landmark_tracker.hpp>
 #include <Eigen/Core>
 using namespace wolfpack;

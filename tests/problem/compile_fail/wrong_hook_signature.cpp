@@ -1,4 +1,5 @@
 // expect: keyframeCreated must be `template <class Ctx> void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance)`
+// expect: nothing else
 #include "problem/compile_fail/problem_fixture.hpp"
 using namespace wolfpack;
 // A hook without its last parameter: it would never be called.

@@ -29,6 +29,7 @@
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
 #include <wolfpack/problem/join_queue.hpp>
+#include <wolfpack/problem/processors/detail/placeholder_policies.hpp>
 #include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
@@ -51,12 +52,14 @@ concept AbsoluteProcessorPolicy =
       { P::factor(m) } -> std::convertible_to<std::optional<typename P::Factor>>;
     } && ChecksDatum<P, typename P::Measurement>;
 
-template <meta::FixedString Name, class Policy, std::size_t kPending = 16>
+template <meta::FixedString Name, class UserPolicy, std::size_t kPending = 16>
 class AbsoluteProcessor {
-  static_assert(AbsoluteProcessorPolicy<Policy>,
+  static_assert(AbsoluteProcessorPolicy<UserPolicy>,
                 "wolfpack::AbsoluteProcessor<Name, Policy>: Policy must provide `using Measurement; using Factor;`, "
                 "`static std::optional<Factor> factor(const Measurement&)`, and `static auto vector(const "
                 "Measurement&)` and `static auto covariance(const Measurement&)` (fixed-size Eigen)");
+  // A broken policy: the rest compiles on a placeholder, so the assertion above is the only error.
+  using Policy = detail::CheckedPolicy<AbsoluteProcessorPolicy<UserPolicy>, UserPolicy, detail::PlaceholderAbsolutePolicy>;
 
  public:
   static constexpr meta::FixedString kName = Name;

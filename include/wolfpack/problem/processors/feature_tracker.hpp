@@ -52,6 +52,7 @@
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
 #include <wolfpack/problem/processor.hpp>
+#include <wolfpack/problem/processors/detail/placeholder_policies.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
 
@@ -145,14 +146,16 @@ concept FeatureTrackerPolicy =
       { P::factor(a, b) } -> std::convertible_to<std::optional<typename P::Factor>>;
     } && ChecksDatum<P, typename P::Observation>;
 
-template <meta::FixedString Name, class Policy>
+template <meta::FixedString Name, class UserPolicy>
 class FeatureTracker {
-  static_assert(FeatureTrackerPolicy<Policy>,
+  static_assert(FeatureTrackerPolicy<UserPolicy>,
                 "wolfpack::FeatureTracker<Name, Policy>: Policy must provide `using Observation; using Factor;`, "
                 "`static motion::Status check(const Observation&)`, `static bool matches(const Observation& in_last, "
                 "const Observation& in_incoming)`, `static std::optional<Factor> factor(const Observation& in_origin, "
                 "const Observation& in_last)`, and `static auto vector(const Observation&)` and `static auto "
                 "covariance(const Observation&)` (fixed-size Eigen)");
+  // A broken policy: the rest compiles on a placeholder, so the assertion above is the only error.
+  using Policy = detail::CheckedPolicy<FeatureTrackerPolicy<UserPolicy>, UserPolicy, detail::PlaceholderFeaturePolicy>;
 
  public:
   static constexpr meta::FixedString kName = Name;

@@ -30,6 +30,7 @@
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
 #include <wolfpack/problem/join_queue.hpp>
+#include <wolfpack/problem/processors/detail/placeholder_policies.hpp>
 #include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 #include <wolfpack/tree/nodes.hpp>
@@ -60,15 +61,17 @@ concept LandmarkTrackerPolicy =
       { P::factor(o) } -> std::convertible_to<std::optional<typename P::Factor>>;
     } && ChecksDatum<P, typename P::Observation>;
 
-template <meta::FixedString Name, class Policy>
+template <meta::FixedString Name, class UserPolicy>
 class LandmarkTracker {
-  static_assert(LandmarkTrackerPolicy<Policy>,
+  static_assert(LandmarkTrackerPolicy<UserPolicy>,
                 "wolfpack::LandmarkTracker<Name, Policy>: Policy must provide `using Observation; using Landmark; "
                 "using Factor;`, `static int id(const Observation&)`, `static int id(const Landmark&)`, `static "
                 "Landmark makeLandmark(const Observation&)`, `static std::optional<Factor> factor(const Observation&)`, "
                 "`static auto vector(const Observation&)` and `static auto covariance(const Observation&)` (fixed-size "
                 "Eigen), and `template <class F, class S, class L> static void initialize(const F&, const S&, const "
                 "Observation&, L&)`");
+  // A broken policy: the rest compiles on a placeholder, so the assertion above is the only error.
+  using Policy = detail::CheckedPolicy<LandmarkTrackerPolicy<UserPolicy>, UserPolicy, detail::PlaceholderLandmarkPolicy>;
 
  public:
   static constexpr meta::FixedString kName = Name;

@@ -24,8 +24,8 @@
 //
 // Minimal use: plugins/relative_pose (PlaceLoopCloser):
 //   using Places = Sensor<"place", PlaceSensor, PlaceLoopCloser>;
-//   est.process<"place">(t, PlaceObservation{.place = 3, .p = …, .theta = …});
-//   est.processorOf<"place">().closureStats().closures;
+//   est.process<"place">(t, PlaceObservation{.place = 3, .p = Eigen::Vector2d(0.2, 0.0), .theta = 0.01});
+//   std::size_t closures = est.processorOf<"place">().closureStats().closures;
 //
 // Invariants: at most one closure per joined datum; a capture (and its feature and factor) is made
 // only for a closure; every joined datum enters the database once, with its keyframe.
@@ -43,6 +43,7 @@
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/status.hpp>
 #include <wolfpack/problem/join_queue.hpp>
+#include <wolfpack/problem/processors/detail/placeholder_policies.hpp>
 #include <wolfpack/problem/processor.hpp>
 #include <wolfpack/state/state_key.hpp>
 #include <wolfpack/state/time_stamp.hpp>
@@ -90,14 +91,16 @@ concept LoopCloserPolicy =
       { P::factor(m) } -> std::convertible_to<std::optional<typename P::Factor>>;
     } && ChecksDatum<P, typename P::Measurement>;
 
-template <meta::FixedString Name, class Policy, std::size_t kPending = 16>
+template <meta::FixedString Name, class UserPolicy, std::size_t kPending = 16>
 class LoopCloser {
-  static_assert(LoopCloserPolicy<Policy>,
+  static_assert(LoopCloserPolicy<UserPolicy>,
                 "wolfpack::LoopCloser<Name, Policy>: Policy must provide `using Datum; using Measurement; using "
                 "Factor;`, `static bool valid(const Datum&)`, `static double similarity(const Datum& current, const "
                 "Datum& stored)`, `static std::optional<Measurement> confirm(const Datum& current, const Datum& "
                 "candidate)`, `static std::optional<Factor> factor(const Measurement&)`, and `static auto "
                 "vector(const Measurement&)` and `static auto covariance(const Measurement&)` (fixed-size Eigen)");
+  // A broken policy: the rest compiles on a placeholder, so the assertion above is the only error.
+  using Policy = detail::CheckedPolicy<LoopCloserPolicy<UserPolicy>, UserPolicy, detail::PlaceholderLoopPolicy>;
 
  public:
   static constexpr meta::FixedString kName = Name;
