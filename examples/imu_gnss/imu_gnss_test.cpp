@@ -155,3 +155,15 @@ TEST_CASE("imu_gnss: the IMU model keys the parameters name replace the data's f
   CHECK(d.acc_noise == 0.02);
   CHECK(keys.empty());
 }
+
+// problem/composition.hpp's "Minimal use" block (cmake/check_doc_snippets.cmake compares them): the
+// example's two sensors, composed.
+TEST_CASE("doc snippet: problem/composition.hpp", "[docs]") {
+  // doc-snippet: include/wolfpack/problem/composition.hpp
+  using C = Composition<Space3d, Sensor<"imu", ImuSensor, ImuProcessor>, Sensor<"gnss", GnssSensor, GnssFixProcessor>>;
+  static_assert(meta::Contains<key::V, C::FrameKeys>);
+  constexpr std::size_t gnss = C::kSensorIndex<"gnss">;
+  // doc-snippet-end
+  CHECK(gnss == 1);
+  static_assert(std::is_same_v<C::FrameKeys, ig::Estimator::Composition::FrameKeys>);
+}

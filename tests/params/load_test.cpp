@@ -60,3 +60,17 @@ TEST_CASE("params error: parse, from a file and from a string", "[params][load][
         "[wolfpack.param.parse] inline.json: invalid JSON at byte 1: parse error at line 1, column 1: syntax error "
         "while parsing value - unexpected end of input; expected '[', '{', or a literal");
 }
+
+// load.hpp's "Minimal use" block (cmake/check_doc_snippets.cmake compares them).
+TEST_CASE("doc snippet: params/load.hpp", "[params][load][docs]") {
+  const TempFile f("doc.json", "{\"acc_noise\": 0.02}");
+  const std::string json_file = f.path.string();
+  // doc-snippet: include/wolfpack/params/load.hpp
+  params::Reader root(params::load(json_file));
+  params::Reader inline_(params::parse(R"({"acc_noise": 0.01})"));
+  // doc-snippet-end
+  CHECK(root.required<double>("acc_noise") == 0.02);
+  CHECK(inline_.required<double>("acc_noise") == 0.01);
+  root.finish();
+  inline_.finish();
+}

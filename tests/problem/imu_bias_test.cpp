@@ -4,8 +4,10 @@
 
 #include "problem/imu_pose.hpp"
 
+#include <wolfpack/problem/profiler.hpp>
 #include <wolfpack/tree/tree_io.hpp>
 
+#include <iostream>
 #include <sstream>
 
 namespace wolfpack::test {
@@ -77,6 +79,25 @@ TEST_CASE("doc snippet: plugins/imu/imu.hpp", "[docs]") {
   static_assert(std::is_same_v<E, Problem<Space3d, Imu, Sensor<"pose", AbsoluteSensor, AbsolutePoseProcessor<Space3d>>, KeepAll, CeresBackend>>);
   CHECK(est.processorOf<"imu">().stats().processed == 1);
   CHECK(est.tree().numFrames() == 1);  // the first datum makes the first keyframe
+}
+
+// problem/profiler.hpp's block, on the same Problem.
+TEST_CASE("doc snippet: problem/profiler.hpp", "[docs]") {
+  E est(imupose::params<E>());
+  imupose::AtRest rest;
+  const TimeStamp t = TimeStamp::fromSeconds(1.0);
+  const imupose::Vector6d u = rest.sample();
+  std::ostringstream captured;
+  std::streambuf* const original = std::cout.rdbuf(captured.rdbuf());
+  // doc-snippet: include/wolfpack/problem/profiler.hpp
+  Profiler prof(10000);                               // durations stored per section
+  const Profiler::Section imu = prof.add("imu");      // at set-up: allocates
+  { ScopedTimer timer(prof, imu); est.process<"imu">(t, u); }   // per sample: no allocation
+  prof.print(std::cout);
+  // doc-snippet-end
+  std::cout.rdbuf(original);
+  CHECK(captured.str().find("imu") != std::string::npos);
+  CHECK(est.processorOf<"imu">().stats().processed == 1);
 }
 
 }  // namespace wolfpack::test

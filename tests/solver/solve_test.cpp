@@ -85,9 +85,20 @@ TEST_CASE("solver: IMU factor solve, x_j and b_j converge to x_i ⊞ Δ̄ and b_
   Eigen::Map<Eigen::Matrix<double, 6, 1>>{b_j.data()} = b_bar + Eigen::Matrix<double, 6, 1>::Constant(0.05);
 
   ceres::Problem problem;
-  problem.AddResidualBlock(new cb::MotionCostFunction<Model>(cb::MotionFactorCost(factor)), nullptr, p_i.data(),
-                           v_i.data(), q_i.data(), p_j.data(), v_j.data(), q_j.data(), b_i.data(), b_j.data());
-  problem.SetManifold(q_i.data(), new cb::LieManifold<lie::SO3d>);
+  // motion_factor_cost.hpp's "Minimal use" block (cmake/check_doc_snippets.cmake compares them), with
+  // its block pointers as the lambda's parameters.
+  const auto addImuFactor = [&](double* p_i, double* v_i, double* q_i, double* p_j, double* v_j, double* q_j, double* b_i,
+                                double* b_j) {
+    // doc-snippet: include/wolfpack/solver/ceres/motion_factor_cost.hpp
+    using Cost = ceres_backend::MotionCostFunction<motion::Imu<double>>;
+    motion::MotionFactor<motion::Imu<double>> f(pre.model(), pre.result());
+    problem.AddResidualBlock(new Cost(ceres_backend::MotionFactorCost(f)), nullptr,
+                             p_i, v_i, q_i, p_j, v_j, q_j, b_i, b_j);
+    problem.SetManifold(q_i, new ceres_backend::LieManifold<lie::SO3d>);   // and q_j
+    // doc-snippet-end
+    CHECK(f.valid());
+  };
+  addImuFactor(p_i.data(), v_i.data(), q_i.data(), p_j.data(), v_j.data(), q_j.data(), b_i.data(), b_j.data());
   problem.SetManifold(q_j.data(), new cb::LieManifold<lie::SO3d>);
   for (double* b : {p_i.data(), v_i.data(), q_i.data(), b_i.data()}) problem.SetParameterBlockConstant(b);
 

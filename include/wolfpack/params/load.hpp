@@ -11,7 +11,7 @@
 //
 // Minimal use
 // -----------
-//   params::Reader root(params::load("imu_gnss.json"));
+//   params::Reader root(params::load(json_file));
 //   params::Reader inline_(params::parse(R"({"acc_noise": 0.01})"));
 //
 // Invariants

@@ -16,7 +16,7 @@
 // FactorKinds, LandmarkKinds.
 //
 // Minimal use:
-//   using C = Composition<Space3d, Sensor<"imu", ImuSensor, ImuProcessor>, Sensor<"gnss", Gnss, FixProc>>;
+//   using C = Composition<Space3d, Sensor<"imu", ImuSensor, ImuProcessor>, Sensor<"gnss", GnssSensor, GnssFixProcessor>>;
 //   static_assert(meta::Contains<key::V, C::FrameKeys>);
 //   constexpr std::size_t gnss = C::kSensorIndex<"gnss">;
 //

@@ -11,7 +11,7 @@
 // Minimal use:
 //   Profiler prof(10000);                               // durations stored per section
 //   const Profiler::Section imu = prof.add("imu");      // at set-up: allocates
-//   { ScopedTimer t(prof, imu); est.process<"imu">(t, u); }   // per sample: no allocation
+//   { ScopedTimer timer(prof, imu); est.process<"imu">(t, u); }   // per sample: no allocation
 //   prof.print(std::cout);
 //
 // Invariants: record() and ScopedTimer never allocate (storage is reserved by add()); count, total,

@@ -1,6 +1,10 @@
 // The plugin's headers' "Minimal use" blocks, compiled and run: the text between the markers is the
 // header's (cmake/check_doc_snippets.cmake compares them), the checks after it say what it promises.
+#include <wolfpack/plugins/gnss/fix_factor.hpp>
 #include <wolfpack/plugins/gnss/geodetic.hpp>
+#include <wolfpack/solver/ceres/cost_function.hpp>
+
+#include <ceres/ceres.h>
 
 #include <catch2/catch.hpp>
 
@@ -19,4 +23,24 @@ TEST_CASE("doc snippet: geodetic.hpp", "[gnss][docs]") {
   CHECK(g.lat == Approx(lat).epsilon(1e-12));
   CHECK(g.lon == Approx(lon).epsilon(1e-12));
   CHECK(g.h == Approx(h).margin(1e-6));
+}
+
+TEST_CASE("doc snippet: fix_factor.hpp", "[gnss][docs]") {
+  const gnss::Geodetic origin{0.7944355, -1.2809558, 24.5}, fix{0.7944400, -1.2809500, 30.0};
+  const Eigen::Matrix3d cov_enu = Eigen::Vector3d(0.04, 0.04, 0.09).asDiagonal();
+  ceres::Problem problem;
+  ceres::LossFunction* const loss = nullptr;
+  double p[3], q[4] = {0, 0, 0, 1}, lever[3] = {0, 0, 0};
+  Eigen::Map<Eigen::Vector3d>{p} = gnss::LocalEnu(origin).toEnu(fix);  // the antenna sits on the fix
+  // doc-snippet: plugins/gnss/include/wolfpack/plugins/gnss/fix_factor.hpp
+  const gnss::LocalEnu enu(origin);                                   // geodetic.hpp
+  auto f = gnss::FixFactor::fromCovariance(enu.toEnu(fix), cov_enu);  // std::nullopt: cov not SPD
+  gnss::FixFactor::Residual r; gnss::FixFactor::Jacobian<lie::SO3d> J_q;
+  (*f)(lie::Map<const lie::R3d>(p), lie::Map<const lie::SO3d>(q), lie::Map<const lie::R3d>(lever), r, nullptr,
+       &J_q, nullptr);                                                // p, q, lever: the blocks' storage
+  problem.AddResidualBlock(new ceres_backend::CostFunctionOf<gnss::FixFactor>(*f), loss, p, q, lever);
+  // doc-snippet-end
+  CHECK(r.norm() < 1e-9);
+  CHECK(J_q.isZero());  // no lever arm: the orientation does not move the antenna
+  CHECK(problem.NumResidualBlocks() == 1);
 }

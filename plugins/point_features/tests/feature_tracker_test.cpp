@@ -272,3 +272,27 @@ TEST_CASE("feature_tracker: its parameters are read from JSON, and a misspelled 
                                    "unknown key, did you mean \"min_tracks\"?");
   }
 }
+
+// The headers' "Minimal use" blocks (cmake/check_doc_snippets.cmake compares them), on this file's Problem.
+TEST_CASE("doc snippets: point_feature_tracker.hpp and feature_tracker.hpp", "[docs]") {
+  Estimator est(handParams());
+  TimeStamp t = at(0.0);
+  REQUIRE(est.process<"odom">(t, Eigen::Vector3d::Zero()) == motion::Status::kOk);  // the first keyframe
+  {
+    // doc-snippet: plugins/point_features/include/wolfpack/plugins/point_features/point_feature_tracker.hpp
+    using Points = Sensor<"points", PointFeatureSensor, PointFeatureTracker>;
+    std::vector<PointObservation2d> obs{{.id = 4, .point = Eigen::Vector2d(2.0, 0.5)}};
+    est.process<"points">(t, std::span<const PointObservation2d>(obs));
+    // doc-snippet-end
+    static_assert(std::is_same_v<Estimator, Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dProcessor>, Points, CeresBackend>>);
+  }
+  t = at(0.1);
+  const std::vector<PointObservation2d> features = observe(0.1);
+  // doc-snippet: include/wolfpack/problem/processors/feature_tracker.hpp
+  using Cam = Sensor<"points", PointFeatureSensor, PointFeatureTracker>;
+  est.process<"points">(t, std::span<const PointObservation2d>(features));
+  // doc-snippet-end
+  static_assert(std::is_same_v<Cam, Sensor<"points", PointFeatureSensor, PointFeatureTracker>>);
+  CHECK(est.processorOf<"points">().stats().processed == 2);
+  CHECK(est.processorOf<"points">().stats().refused == 0);
+}

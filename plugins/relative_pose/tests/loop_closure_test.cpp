@@ -270,3 +270,26 @@ TEST_CASE("loop_closure: its parameters are read from JSON, and a value out of r
                                    "must be >= 0, got -0.5");
   }
 }
+
+// The headers' "Minimal use" blocks (cmake/check_doc_snippets.cmake compares them), on this file's Problem.
+TEST_CASE("doc snippets: place_loop_closer.hpp and loop_closer.hpp", "[docs]") {
+  Estimator est(handParams());
+  const TimeStamp t = at(0.0);
+  REQUIRE(est.process<"odom">(t, Eigen::Vector3d::Zero()) == motion::Status::kOk);  // the first keyframe
+  {
+    // doc-snippet: plugins/relative_pose/include/wolfpack/plugins/relative_pose/place_loop_closer.hpp
+    using Places = Sensor<"place", PlaceSensor, PlaceLoopCloser>;
+    est.process<"place">(t, PlaceObservation{.place = 0, .p = Eigen::Vector2d(0.1, 0.0), .theta = 0.02});
+    // doc-snippet-end
+    static_assert(std::is_same_v<Estimator, Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dProcessor>, Places, CeresBackend>>);
+  }
+  // doc-snippet: include/wolfpack/problem/processors/loop_closer.hpp
+  using Places = Sensor<"place", PlaceSensor, PlaceLoopCloser>;
+  est.process<"place">(t, PlaceObservation{.place = 3, .p = Eigen::Vector2d(0.2, 0.0), .theta = 0.01});
+  std::size_t closures = est.processorOf<"place">().closureStats().closures;
+  // doc-snippet-end
+  static_assert(std::is_same_v<Places, Sensor<"place", PlaceSensor, PlaceLoopCloser>>);
+  CHECK(closures == 0);  // both data join the first keyframe: nothing older to close with
+  CHECK(est.processorOf<"place">().databaseSize() == 2);
+  CHECK(est.processorOf<"place">().stats().processed == 2);
+}

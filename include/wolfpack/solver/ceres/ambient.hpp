@@ -38,7 +38,7 @@
 // then forms J_r_x · P_other = J_r_τ · dτ/dδ_other, the chain rule (tested with GradientChecker).
 //
 // Minimal use (inside a ceres::CostFunction::Evaluate):
-//   Eigen::Matrix<double, 15, 3> J_r_q;                       // tangent Jacobian from a factor
+//   const Eigen::Matrix<double, 15, 3> J_r_q = J_tangent;     // the factor's Jacobian in q's tangent
 //   if (jacobians && jacobians[2]) writeAmbientJacobian<lie::SO3d>(parameters[2], J_r_q, jacobians[2]);
 //
 // Invariants: x holds a valid element (unit quaternion, unit complex …), as lie::Map requires.

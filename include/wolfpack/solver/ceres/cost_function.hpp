@@ -19,7 +19,7 @@
 //
 // Minimal use:
 //   using Cost = ceres_backend::CostFunctionOf<MyFactor>;      // = CostFunction<MyFactor, R2d, SO2d>
-//   problem.AddResidualBlock(new Cost(MyFactor{...}), nullptr, p_block, R_block);
+//   problem.AddResidualBlock(new Cost(my_factor), nullptr, p_block, R_block);
 //   problem.SetManifold(R_block, new ceres_backend::LieManifold<lie::SO2d>);
 //
 // Invariants: the k-th parameter block stores a valid Gk (see lie::Map); a block with a manifold

@@ -13,8 +13,9 @@
 // Minimal use:
 //   const gnss::LocalEnu enu(origin);                                   // geodetic.hpp
 //   auto f = gnss::FixFactor::fromCovariance(enu.toEnu(fix), cov_enu);  // std::nullopt: cov not SPD
-//   FixFactor::Residual r; FixFactor::Jacobian<lie::SO3d> J_q;
-//   (*f)(p, q, lever, r, nullptr, &J_q, nullptr);                      // Maps of the state blocks
+//   gnss::FixFactor::Residual r; gnss::FixFactor::Jacobian<lie::SO3d> J_q;
+//   (*f)(lie::Map<const lie::R3d>(p), lie::Map<const lie::SO3d>(q), lie::Map<const lie::R3d>(lever), r, nullptr,
+//        &J_q, nullptr);                                                // p, q, lever: the blocks' storage
 //   problem.AddResidualBlock(new ceres_backend::CostFunctionOf<gnss::FixFactor>(*f), loss, p, q, lever);
 //
 // Invariants
