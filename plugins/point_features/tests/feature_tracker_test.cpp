@@ -292,7 +292,8 @@ TEST_CASE("doc snippets: point_feature_tracker.hpp and feature_tracker.hpp", "[d
   using Cam = Sensor<"points", PointFeatureSensor, PointFeatureTracker>;
   est.process<"points">(t, std::span<const PointObservation2d>(features));
   // doc-snippet-end
-  static_assert(std::is_same_v<Cam, Sensor<"points", PointFeatureSensor, PointFeatureTracker>>);
+  // The documented sensor is the one this estimator runs (the alias alone would compare with itself).
+  static_assert(std::is_same_v<Estimator, Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dProcessor>, Cam, CeresBackend>>);
   CHECK(est.processorOf<"points">().stats().processed == 2);
   CHECK(est.processorOf<"points">().stats().refused == 0);
 }

@@ -288,7 +288,8 @@ TEST_CASE("doc snippets: place_loop_closer.hpp and loop_closer.hpp", "[docs]") {
   est.process<"place">(t, PlaceObservation{.place = 3, .p = Eigen::Vector2d(0.2, 0.0), .theta = 0.01});
   std::size_t closures = est.processorOf<"place">().closureStats().closures;
   // doc-snippet-end
-  static_assert(std::is_same_v<Places, Sensor<"place", PlaceSensor, PlaceLoopCloser>>);
+  // The documented sensor is the one this estimator runs (the alias alone would compare with itself).
+  static_assert(std::is_same_v<Estimator, Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dProcessor>, Places, CeresBackend>>);
   CHECK(closures == 0);  // both data join the first keyframe: nothing older to close with
   CHECK(est.processorOf<"place">().databaseSize() == 2);
   CHECK(est.processorOf<"place">().stats().processed == 2);
