@@ -1,10 +1,13 @@
 // A whole Problem: processors, keyframe broadcast and join, buffer split, Ceres back-end.
+#include "support/jacobian_check.hpp"
 #include "support/time.hpp"
 
 #include "problem/hello_world.hpp"
 
 #include <wolfpack/tree/tree_io.hpp>
 
+#include <map>
+#include <optional>
 #include <sstream>
 
 namespace wolfpack::test {
@@ -36,6 +39,47 @@ PoseMeasurement<Space2d> someFix() {
   fix.covariance = 0.01 * Eigen::Matrix3d::Identity();
   return fix;
 }
+
+// A position fix with a per-capture offset b (a dynamic parameter: z = p + b), to check that
+// processors other than the motion ones make factors on their captures' blocks (issue 11).
+struct FixOffset {
+  static constexpr meta::FixedString kName{"b"};
+  template <class S, int Dim>
+  using Group = lie::Rn<S, Dim>;
+};
+struct OffsetFixSensor {
+  using StaticKeys = meta::TypeList<>;
+  using DynamicKeys = meta::TypeList<FixOffset>;
+};
+struct OffsetFix : FactorOn<Space2d, 2, FrameBlock<key::P>, CaptureBlock<FixOffset>> {
+  static constexpr meta::FixedString kName{"OffsetFix"};
+  Eigen::Vector2d z = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d sqrt_info = Eigen::Matrix2d::Identity();
+  bool operator()(const lie::Map<const lie::R2d>& p, const lie::Map<const lie::R2d>& b, Residual& r,
+                  Jacobian<lie::R2d>* J_p, Jacobian<lie::R2d>* J_b) const {
+    r = sqrt_info * (p.coeffs() + b.coeffs() - z);
+    if (J_p) *J_p = sqrt_info;
+    if (J_b) *J_b = sqrt_info;
+    return true;
+  }
+};
+struct OffsetFixPolicy {
+  using Measurement = PositionMeasurement<Space2d>;
+  using Factor = OffsetFix;
+  static std::optional<Factor> factor(const Measurement& m) {
+    const auto W = sqrtInformation(m.covariance);
+    if (!W) return std::nullopt;
+    OffsetFix f;
+    f.z = m.p;
+    f.sqrt_info = *W;
+    return f;
+  }
+  static const auto& vector(const Measurement& m) { return m.p; }
+  static const auto& covariance(const Measurement& m) { return m.covariance; }
+};
+using OffsetFixEstimator = Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dProcessor>,
+                                   Sensor<"fix", OffsetFixSensor, AbsoluteProcessor<"offset_fix", OffsetFixPolicy>>,
+                                   KeepAll, CeresBackend>;
 
 }  // namespace
 
@@ -321,6 +365,153 @@ TEST_CASE("problem: a dual-rate window keeps recent keyframes dense and older on
   for (std::size_t i = 1; i < 6; ++i) CHECK(stamps[i] - stamps[i - 1] == Approx(2.0));
   const SolveReport r = est.solve();
   CHECK(r.solved);
+}
+
+// Issue 11: remove_orphan_landmarks deleted the landmarks of the initial map that no keyframe had
+// observed yet (SlidingWindow at its first slide, DualRateWindow at the first keyframe), and known
+// ones once their observers left: a later sighting then made a new, estimated landmark.
+TEST_CASE("problem: tree managers keep the initial map until observed, and a known landmark for good") {
+  World w;
+  auto check_map = [&](auto& est, const char* manager) {
+    INFO(manager);
+    // A full circle (period 62.8 s) with a window of 5 keyframes: landmark 0 is seen, left behind
+    // with the keyframes that saw it, and seen again.
+    run(est, w, 70.0);
+    REQUIRE(est.tree().check().ok());
+    std::map<int, int> count;
+    est.tree().template landmarks<PointLandmark2d>().forEach([&](auto, const auto& n) {
+      ++count[n.data.id];
+      const auto& P = n.blocks.state.template get<key::P>();
+      if (n.data.id == 0) {  // known: fixed where the map has it, never re-created
+        CHECK(P.fixed());
+        CHECK((P.coeffs() - w.landmarks[0]).norm() == 0.0);
+      }
+      if (n.data.id == 1) CHECK(P.hasPrior());  // known with σ: keeps its prior
+      if (n.data.id == 9) {                     // never in range: untouched
+        CHECK(n.constrained_by.empty());
+        CHECK(P.coeffs() == Eigen::Vector2d(50.0, 50.0));
+      }
+    });
+    CHECK(count[0] == 1);
+    CHECK(count[1] == 1);
+    CHECK(count[9] == 1);
+    CHECK(est.manager().removed_total > 50);
+    // 2, 3 and 4, each twice: an estimated landmark leaves with the last keyframe that saw it and is
+    // made anew at its next sighting (no marginalization yet); the map's 0, 1 and 9 are never made.
+    CHECK(est.template processor<1>().landmarksCreated() == 6);
+    const SolveReport r = est.solve();
+    INFO(r.brief);
+    CHECK(r.solved);
+  };
+  auto with_map = [&](auto p) {
+    auto lm = [](int id, Eigen::Vector2d v, bool fixed, double sigma) {
+      InitialLandmark l{"PointLandmark2d", id, {BlockInit{}}};
+      l.blocks[0].value = v;
+      l.blocks[0].fixed = fixed;
+      if (sigma > 0) l.blocks[0].sigma = Eigen::Vector2d::Constant(sigma);
+      return l;
+    };
+    p.map = {lm(0, w.landmarks[0], true, 0), lm(1, w.landmarks[1], false, 0.05), lm(9, {50.0, 50.0}, false, 0)};
+    return p;
+  };
+  {
+    using E = hello::EstimatorWith<SlidingWindow>;
+    auto p = with_map(hello::params<E>(false));
+    p.manager.window = 5;
+    E est(p);
+    est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+    check_map(est, "SlidingWindow");
+  }
+  {
+    using E = hello::EstimatorWith<DualRateWindow>;
+    auto p = with_map(hello::params<E>(false));
+    p.manager.window = 6;
+    p.manager.recent = 3;
+    p.manager.rate = 2;
+    E est(p);
+    est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+    check_map(est, "DualRateWindow");
+  }
+}
+
+// Issue 11: a factor on a capture's own block (CaptureBlock) was made only by the motion
+// processors; the absolute processor passed no capture, Tree::addFactor returned null, and the
+// fix was silently lost. Now its capture's blocks start from the sensor's dynamic parameters.
+TEST_CASE("problem: an absolute processor's factor on a per-capture parameter is made and solved") {
+  const Eigen::Vector2d b_true(0.3, -0.2);  // the receiver's offset, the same at every epoch
+  {
+    OffsetFix f;
+    f.sqrt_info << 2.0, 0.0, 0.5, 3.0;
+    const lie::R2d p(Eigen::Vector2d(1.0, 2.0)), b(b_true);
+    f.z = p.coeffs() + b.coeffs();
+    OffsetFix::Residual r;
+    Eigen::Matrix2d J_p, J_b;
+    REQUIRE(f(lie::Map<const lie::R2d>(p.coeffs().data()), lie::Map<const lie::R2d>(b.coeffs().data()), r, &J_p, &J_b));
+    CHECK(r.norm() == 0.0);  // at its ground truth
+    auto res = [&](const lie::R2d& p_, const lie::R2d& b_) {
+      OffsetFix::Residual out;
+      static_cast<void>(f(lie::Map<const lie::R2d>(p_.coeffs().data()), lie::Map<const lie::R2d>(b_.coeffs().data()), out,
+                          nullptr, nullptr));
+      return out;
+    };
+    checkJacobian(J_p, [&](const lie::R2d& p_) { return res(p_, b); }, p);
+    checkJacobian(J_b, [&](const lie::R2d& b_) { return res(p, b_); }, b);
+    CHECK((res(p, lie::R2d(Eigen::Vector2d(0.4, -0.2))) - f.sqrt_info * Eigen::Vector2d(0.1, 0.0)).norm() < 1e-12);  // off it
+  }
+  for (const bool fixed : {true, false}) {
+    INFO((fixed ? "offset fixed at its true value" : "offset estimated, prior N(0, 1)"));
+    OffsetFixEstimator::Params p;
+    p.first_frame.mode = PriorMode::kFactor;
+    p.first_frame.blocks[0].value = Eigen::Vector2d::Zero();
+    p.first_frame.blocks[0].sigma = Eigen::Vector2d::Constant(0.01);
+    p.first_frame.blocks[1].value = Eigen::Matrix<double, 1, 1>::Zero();
+    p.first_frame.blocks[1].sigma = Eigen::Matrix<double, 1, 1>::Constant(0.01);
+    std::get<0>(p.processors).vote.max_time_span = 0.999;
+    std::get<0>(p.processors).time_tolerance = 0.05;
+    std::get<1>(p.processors).time_tolerance = 0.05;
+    auto& offset = std::get<1>(p.sensors).dynamic_params[0];
+    offset.value = fixed ? Eigen::VectorXd(b_true) : Eigen::VectorXd(Eigen::Vector2d::Zero());
+    offset.fixed = fixed;
+    if (!fixed) offset.sigma = Eigen::Vector2d::Constant(1.0);
+    OffsetFixEstimator est(p);
+    est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+    for (int k = 1; k <= 100; ++k) {
+      REQUIRE(est.process<"odom">(at(0.1 * k), World::increment(0.1 * (k - 1), 0.1 * k)) == motion::Status::kOk);
+      if (k % 10 == 0) {
+        PositionMeasurement<Space2d> z;
+        z.p = World::pose(0.1 * k).p + b_true;
+        z.covariance = 0.05 * 0.05 * Eigen::Matrix2d::Identity();
+        REQUIRE(est.process<"fix">(at(0.1 * k), z) == motion::Status::kOk);
+      }
+    }
+    REQUIRE(est.tree().check().ok());
+    CHECK(est.tree().factors<OffsetFix>().size() == 10);  // 0 before: every fix lost
+    CHECK(est.template processor<1>().stats().invalid_factors == 0);
+    const SolveReport r = est.solve();
+    INFO(r.brief);
+    REQUIRE(r.solved);
+    int captures = 0;
+    est.tree().template captures<1>().forEach([&](auto, const auto& c) {
+      ++captures;
+      const auto& b = c.blocks.state.template get<FixOffset>();
+      CHECK(b.fixed() == fixed);
+      CHECK(b.hasPrior() == !fixed);
+      if (fixed) return;
+      // A free offset per epoch (σ 1 m against the fix's 0.05 m) takes up its own fix: p + b = z
+      // but for the prior's pull, (0.05 / 1)² of b; and it moved from its prior mean 0.
+      const Eigen::Vector2d p_kf = est.tree().frame(c.frame)->blocks.state.template get<key::P>().coeffs();
+      const Eigen::Vector2d z = World::pose(c.t.seconds()).p + b_true;
+      INFO("t " << c.t.seconds() << " b " << b.coeffs().transpose() << " p + b - z " << (p_kf + b.coeffs() - z).transpose());
+      CHECK((p_kf + b.coeffs() - z).norm() < 0.003 * b.coeffs().norm() + 1e-6);
+      CHECK(b.coeffs().norm() > 0.05);
+    });
+    CHECK(captures == 10);
+    if (fixed)
+      for (const auto& [ns, h] : est.tree().trajectory()) {
+        const auto& f = *est.tree().frame(h);
+        CHECK((f.blocks.state.get<key::P>().coeffs() - World::pose(f.t.seconds()).p).norm() < 1e-6);
+      }
+  }
 }
 
 // Issue 14: startSolve() on a back-end without a solver thread set a request nobody served, and

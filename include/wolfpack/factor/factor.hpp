@@ -109,6 +109,21 @@ struct FrameCountImpl<meta::TypeList<Ps...>> {
 }  // namespace detail
 
 namespace detail {
+template <class Place, std::size_t I>
+inline constexpr bool kIsCaptureBlockAt = false;
+template <class K, std::size_t I>
+inline constexpr bool kIsCaptureBlockAt<CaptureBlock<K, I>, I> = true;
+template <class List, std::size_t I>
+inline constexpr bool kCaptureBlockAtImpl = false;
+template <class... Ps, std::size_t I>
+inline constexpr bool kCaptureBlockAtImpl<meta::TypeList<Ps...>, I> = (kIsCaptureBlockAt<Ps, I> || ...);
+}  // namespace detail
+
+/// Whether a factor has a block of the capture at its I-th frame (a CaptureBlock<K, I> place).
+template <class Factor, std::size_t I>
+inline constexpr bool kHasCaptureBlockAt = detail::kCaptureBlockAtImpl<typename Factor::Blocks, I>;
+
+namespace detail {
 template <class Place>
 struct FrameKeyOfPlace {
   using type = meta::TypeList<>;

@@ -207,7 +207,16 @@ class Problem {
     // This sensor's part of the tree, without the `typename`/`.template` of a dependent tree type.
     /// This sensor's capture at keyframe kf, stamped t.
     tree::Handle<CaptureT> addCapture(tree::Handle<FrameT> kf, TimeStamp t) { return tree().template addCapture<kSensor>(kf, t); }
-    /// A factor of this sensor on feature feat (Tree::addFactor: null when a place cannot be resolved).
+    /// The same, its dynamic blocks set from the sensor's dynamic parameters (value, fixed, prior):
+    /// a capture whose blocks are its own epoch's (a clock bias, a time offset).
+    tree::Handle<CaptureT> addCaptureFromParams(tree::Handle<FrameT> kf, TimeStamp t) {
+      const auto cap = addCapture(kf, t);
+      if (auto* c = tree().capture(cap))
+        c->blocks.forEach([&](auto k, auto, auto& block) { static_cast<void>(sensorParams().dynamic_params[k.value].applyTo(block)); });
+      return cap;
+    }
+    /// A factor of this sensor on feature feat (Tree::addFactor: null when a place cannot be resolved —
+    /// count it, as ProcessorStats::invalid_factors, so that it shows in health()).
     template <class F>
     auto addFactor(tree::Handle<tree::Feature> feat, F f, const tree::Links<F, FrameT>& links, tree::Loss loss = {}) {
       return tree().template addFactor<kSensor>(feat, std::move(f), links, loss);

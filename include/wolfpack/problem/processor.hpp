@@ -16,9 +16,12 @@
 // keyframe-vote parameter block.
 // What a processor sees, Ctx (Problem::Context, problem.hpp): ctx.tree(); ctx.createKeyframe(t, tol);
 // its own sensor's part without `typename`/`.template`: ctx.addCapture(kf, t),
+// ctx.addCaptureFromParams(kf, t) (its dynamic blocks set from the sensor's dynamic parameters),
 // ctx.addFactor(feat, f, links, loss), ctx.sensor(), ctx.capture(ref), ctx.frame(ref),
 // ctx.frameHandle(ref), ctx.ref(handle), Ctx::DynamicKeys / Ctx::StaticKeys. Data that wait for a
 // keyframe (or keyframes for data) wait in a JoinQueue (join_queue.hpp).
+// A factor on this capture's blocks (CaptureBlock<K, I>) needs the capture in links.captures[I];
+// addFactor returns null when a place cannot be resolved: count it in ProcessorStats::invalid_factors.
 //
 // Minimal use (a processor that joins other processors' keyframes):
 //   struct MyProcessor {

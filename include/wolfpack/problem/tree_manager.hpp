@@ -6,7 +6,9 @@
 //   KeepAll         removes nothing (the default).
 //   SlidingWindow   keeps the newest `window` keyframes; the new oldest keyframe is fixed
 //                   (`oldest: "fix"`) or given a prior at its current estimate with `prior_sigma`
-//                   per key (`oldest: "prior"`); landmarks left unconstrained are removed.
+//                   per key (`oldest: "prior"`); landmarks that only the removed keyframes
+//                   observed are removed (`remove_orphan_landmarks`), unless they carry a fixed
+//                   block or a prior (a known map) — a landmark not observed yet always stays.
 //   DualRateWindow  keeps the newest `recent` keyframes dense and, older than those, one keyframe
 //                   in `rate`, up to `window` keyframes in all. Removing a keyframe removes the
 //                   motion factors on both sides of it (WOLF merges them into one; not done
@@ -23,6 +25,7 @@
 // active blocks are fixed or carry a prior; tree.check() still holds.
 #pragma once
 
+#include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/tree/tree.hpp>
 
 #include <Eigen/Core>
@@ -69,17 +72,31 @@ struct WindowCommon {
       }
     });
   }
-  // Landmarks that no factor constrains any more.
+  // The landmarks that some factor constrains now: the candidates for removeOrphanedLandmarks.
   template <class TreeT>
-  static void removeOrphanLandmarks(TreeT& tree) {
+  static void constrainedLandmarks(TreeT& tree, std::vector<tree::NodeRef>& out) {
+    out.clear();
     meta::forEach<typename TreeT::LandmarkKinds>([&](auto t) {
-      using L = typename decltype(t)::type;
-      std::vector<tree::NodeRef> orphans;
-      tree.template landmarks<L>().forEach([&](auto h, const auto& n) {
-        if (n.constrained_by.empty()) orphans.push_back(TreeT::ref(h));
+      tree.template landmarks<typename decltype(t)::type>().forEach([&](auto h, const auto& n) {
+        if (!n.constrained_by.empty()) out.push_back(TreeT::ref(h));
       });
-      for (const auto& r : orphans) tree.remove(r);
     });
+  }
+  // Of `before` (constrainedLandmarks before keyframes left), those no factor constrains any more
+  // and that carry no information of their own. A landmark never observed yet (an initial map)
+  // stays, and so does one with a fixed block or a prior (a known map): removing it would make a
+  // later sighting create a new, estimated landmark — localization silently turned into SLAM.
+  template <class TreeT>
+  static void removeOrphanedLandmarks(TreeT& tree, const std::vector<tree::NodeRef>& before) {
+    for (const tree::NodeRef& r : before) {
+      bool orphaned = false;
+      tree.withLandmark(r, [&](const auto& n) {
+        bool own_information = false;
+        n.blocks.forEach([&](auto, auto, const auto& block) { own_information |= block.fixed() || block.hasPrior(); });
+        orphaned = n.constrained_by.empty() && !own_information;
+      });
+      if (orphaned) tree.remove(r);
+    }
   }
 };
 }  // namespace detail
@@ -97,18 +114,23 @@ struct SlidingWindow {
 
   template <class TreeT>
   void keyframeAdded(TreeT& tree) {
-    bool removed = false;
-    while (tree.numFrames() > (params.window < 2 ? 2 : params.window)) {
-      tree.remove(TreeT::ref(tree.firstFrame()));
-      removed = true;
-      ++removed_total;
+    const std::size_t keep = params.window < 2 ? 2 : params.window;
+    if (tree.numFrames() > keep) {
+      if (params.remove_orphan_landmarks) detail::WindowCommon::constrainedLandmarks(tree, constrained_);
+      while (tree.numFrames() > keep) {
+        tree.remove(TreeT::ref(tree.firstFrame()));
+        ++removed_total;
+      }
+      if (params.remove_orphan_landmarks) detail::WindowCommon::removeOrphanedLandmarks(tree, constrained_);
     }
-    if (removed && params.remove_orphan_landmarks) detail::WindowCommon::removeOrphanLandmarks(tree);
     detail::WindowCommon::anchorOldest(tree, params.oldest, params.prior_sigma);
   }
 
   Params params{};
   std::size_t removed_total = 0;
+
+ private:
+  std::vector<tree::NodeRef> constrained_;  // before a slide; its capacity is kept
 };
 
 struct DualRateWindow {
@@ -127,6 +149,7 @@ struct DualRateWindow {
   template <class TreeT>
   void keyframeAdded(TreeT& tree) {
     ++count_;
+    if (params.remove_orphan_landmarks) detail::WindowCommon::constrainedLandmarks(tree, constrained_);
     // The keyframe that just left the dense part is kept only every `rate`-th time.
     const auto& traj = tree.trajectory();
     if (params.rate > 1 && traj.size() > params.recent) {
@@ -140,7 +163,7 @@ struct DualRateWindow {
       tree.remove(TreeT::ref(tree.firstFrame()));
       ++removed_total;
     }
-    if (params.remove_orphan_landmarks) detail::WindowCommon::removeOrphanLandmarks(tree);
+    if (params.remove_orphan_landmarks) detail::WindowCommon::removeOrphanedLandmarks(tree, constrained_);
     detail::WindowCommon::anchorOldest(tree, params.oldest, params.prior_sigma);
   }
 
@@ -149,6 +172,7 @@ struct DualRateWindow {
 
  private:
   std::size_t count_ = 0;
+  std::vector<tree::NodeRef> constrained_;
 };
 
 }  // namespace wolfpack

@@ -147,9 +147,10 @@ class AbsoluteProcessor {
   template <class Ctx>
   void join(Ctx& ctx, tree::Handle<typename Ctx::FrameT> kf, TimeStamp t, const Measurement& m) {
     auto& tree = ctx.tree();
-    const auto cap = ctx.addCapture(kf, t);
+    const auto cap = ctx.addCaptureFromParams(kf, t);
     const auto feat = tree.addFeature(ctx.ref(cap), Policy::vector(m), Policy::covariance(m));
-    ctx.addFactor(feat, *Policy::factor(m), {.frames = {kf}}, params_.loss);
+    if (!ctx.addFactor(feat, *Policy::factor(m), {.frames = {kf}, .captures = {ctx.ref(cap)}}, params_.loss))
+      ++stats_.invalid_factors;
   }
 
   Params params_;

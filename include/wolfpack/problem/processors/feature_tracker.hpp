@@ -161,6 +161,10 @@ class FeatureTracker {
   static constexpr meta::FixedString kName = Name;
   using Observation = typename Policy::Observation;
   using Factor = typename Policy::Factor;
+  static_assert(!kHasCaptureBlockAt<Factor, 0>,
+                "wolfpack::FeatureTracker<Name, Policy>: Policy::Factor has a CaptureBlock<Key, 0> place, a block of the capture "
+                "at the origin keyframe, which this processor does not own; dynamic parameters are blocks of this "
+                "capture: CaptureBlock<Key, 1>");
   using FrameKeys = FactorFrameKeys<Factor>;
   using Factors = meta::TypeList<Factor>;
   using Landmarks = meta::TypeList<>;
@@ -311,9 +315,13 @@ class FeatureTracker {
           ++stats_.invalid_factors;
           continue;
         }
-        if (cap.null()) cap = ctx.ref(ctx.addCapture(kf, c.t));
+        if (cap.null()) cap = ctx.ref(ctx.addCaptureFromParams(kf, c.t));
         const auto feat = tree.addFeature(cap, Policy::vector(o_c), Policy::covariance(o_c));
-        ctx.addFactor(feat, *f, {.frames = {ctx.frameHandle(origin_kf_), kf}}, params_.loss);
+        if (!ctx.addFactor(feat, *f, {.frames = {ctx.frameHandle(origin_kf_), kf}, .captures = {tree::NodeRef{}, cap}},
+                           params_.loss)) {
+          ++stats_.invalid_factors;
+          continue;
+        }
         ++tracker_stats_.factors;
       }
     }

@@ -166,7 +166,7 @@ class LandmarkTracker {
   template <class Ctx>
   void join(Ctx& ctx, tree::Handle<typename Ctx::FrameT> kf, TimeStamp t, std::span<const Observation> obs) {
     auto& tree = ctx.tree();
-    const auto cap = ctx.addCapture(kf, t);
+    const auto cap = ctx.addCaptureFromParams(kf, t);
     const tree::NodeRef cap_ref = ctx.ref(cap);
     for (const Observation& o : obs) {
       tree::NodeRef lm = find(ctx, Policy::id(o));
@@ -178,7 +178,8 @@ class LandmarkTracker {
         ++created_;
       }
       const auto feat = tree.addFeature(cap_ref, Policy::vector(o), Policy::covariance(o));
-      ctx.addFactor(feat, *Policy::factor(o), {.frames = {kf}, .landmark = lm}, params_.loss);
+      if (!ctx.addFactor(feat, *Policy::factor(o), {.frames = {kf}, .captures = {cap_ref}, .landmark = lm}, params_.loss))
+        ++stats_.invalid_factors;
     }
   }
 

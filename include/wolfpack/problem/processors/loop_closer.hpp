@@ -107,6 +107,10 @@ class LoopCloser {
   using Datum = typename Policy::Datum;
   using Measurement = typename Policy::Measurement;
   using Factor = typename Policy::Factor;
+  static_assert(!kHasCaptureBlockAt<Factor, 0>,
+                "wolfpack::LoopCloser<Name, Policy>: Policy::Factor has a CaptureBlock<Key, 0> place, a block of the capture "
+                "at the candidate keyframe, which this processor does not own; dynamic parameters are blocks of this "
+                "capture: CaptureBlock<Key, 1>");
   using FrameKeys = FactorFrameKeys<Factor>;
   using Factors = meta::TypeList<Factor>;
   using Landmarks = meta::TypeList<>;
@@ -203,9 +207,13 @@ class LoopCloser {
       return;
     }
     auto& tree = ctx.tree();
-    const auto cap = ctx.addCapture(kf, t);
+    const auto cap = ctx.addCaptureFromParams(kf, t);
     const auto feat = tree.addFeature(ctx.ref(cap), Policy::vector(*m), Policy::covariance(*m));
-    ctx.addFactor(feat, *f, {.frames = {ctx.frameHandle(candidate.frame), kf}}, params_.loss);
+    if (!ctx.addFactor(feat, *f, {.frames = {ctx.frameHandle(candidate.frame), kf}, .captures = {tree::NodeRef{}, ctx.ref(cap)}},
+                       params_.loss)) {
+      ++stats_.invalid_factors;
+      return;
+    }
     ++closure_stats_.closures;
   }
 

@@ -255,13 +255,11 @@ class MotionProcessor {
   template <class Ctx>
   void startAt(Ctx& ctx, tree::NodeRef frame, TimeStamp t, const Calib* carried = nullptr) {
     auto& tree = ctx.tree();
-    const auto cap = ctx.addCapture(ctx.frameHandle(frame), t);
+    const auto cap = ctx.addCaptureFromParams(ctx.frameHandle(frame), t);  // first value, fixed, prior
     if (!cap) return;
     Calib c = Calib();
     if constexpr (kDynamicCalib) {
       auto& block = tree.capture(cap)->blocks.state.template get<CalibKey>();
-      constexpr std::size_t k = meta::IndexOf<CalibKey, typename Ctx::DynamicKeys>;
-      static_cast<void>(ctx.sensorParams().dynamic_params[k].applyTo(block));  // first value, fixed, prior
       if (carried) {
         using G = typename std::remove_reference_t<decltype(block)>::Group;
         block.setValue(G(*carried));
@@ -323,9 +321,10 @@ class MotionProcessor {
     if (!mf.valid()) {
       ++stats_.invalid_factors;
     } else {
-      ctx.addFactor(feat, Factor(mf),
-                    {.frames = {ctx.frameHandle(origin_frame_), ctx.frameHandle(frame)}, .captures = {origin_capture_, cap_ref}},
-                    params_.loss);
+      if (!ctx.addFactor(feat, Factor(mf),
+                         {.frames = {ctx.frameHandle(origin_frame_), ctx.frameHandle(frame)}, .captures = {origin_capture_, cap_ref}},
+                         params_.loss))
+        ++stats_.invalid_factors;
     }
     origin_frame_ = frame;
     origin_capture_ = cap_ref;
