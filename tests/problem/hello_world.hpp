@@ -65,16 +65,22 @@ struct World {
   }
 };
 
-/// Parameters of the hello world: keyframe every second of odometry, the first frame at the
-/// origin with a prior, the sensor extrinsics fixed or estimated.
-template <class E = Estimator>
-typename E::Params params(bool estimate_extrinsics) {
-  typename E::Params p;
+/// The first frame of a 2D Problem at the origin, with a prior factor of σ 0.01 on P and O.
+template <class Params>
+void anchorAtOrigin(Params& p) {
   p.first_frame.mode = PriorMode::kFactor;
   p.first_frame.blocks[0].value = Eigen::Vector2d::Zero();
   p.first_frame.blocks[0].sigma = Eigen::Vector2d::Constant(0.01);
   p.first_frame.blocks[1].value = Eigen::Matrix<double, 1, 1>::Zero();
   p.first_frame.blocks[1].sigma = Eigen::Matrix<double, 1, 1>::Constant(0.01);
+}
+
+/// Parameters of the hello world: keyframe every second of odometry, the first frame at the
+/// origin with a prior, the sensor extrinsics fixed or estimated.
+template <class E = Estimator>
+typename E::Params params(bool estimate_extrinsics) {
+  typename E::Params p;
+  anchorAtOrigin(p);
   auto& rb = std::get<1>(p.sensors);
   rb.static_params[0].value = Eigen::Vector2d(0.2, 0.0);
   rb.static_params[0].fixed = !estimate_extrinsics;

@@ -461,11 +461,7 @@ TEST_CASE("problem: an absolute processor's factor on a per-capture parameter is
   for (const bool fixed : {true, false}) {
     INFO((fixed ? "offset fixed at its true value" : "offset estimated, prior N(0, 1)"));
     OffsetFixEstimator::Params p;
-    p.first_frame.mode = PriorMode::kFactor;
-    p.first_frame.blocks[0].value = Eigen::Vector2d::Zero();
-    p.first_frame.blocks[0].sigma = Eigen::Vector2d::Constant(0.01);
-    p.first_frame.blocks[1].value = Eigen::Matrix<double, 1, 1>::Zero();
-    p.first_frame.blocks[1].sigma = Eigen::Matrix<double, 1, 1>::Constant(0.01);
+    hello::anchorAtOrigin(p);
     std::get<0>(p.processors).vote.max_time_span = 0.999;
     std::get<0>(p.processors).time_tolerance = 0.05;
     std::get<1>(p.processors).time_tolerance = 0.05;
