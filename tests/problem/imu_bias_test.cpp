@@ -8,6 +8,9 @@
 #include <wolfpack/tree/tree_io.hpp>
 
 #include <iostream>
+#include <set>
+#include <utility>
+#include <vector>
 #include <sstream>
 
 namespace wolfpack::test {
@@ -63,6 +66,68 @@ TEST_CASE("problem: IMU at rest + absolute pose tracks a known bias to within it
   REQUIRE(est.state(t1, x));
   CHECK(x.p().norm() < 0.05);
   CHECK(x.v().norm() < 0.05);
+}
+
+// Issue 11: DualRateWindow deleted both IMU factors around a thinned keyframe; they are joined now.
+// Solving every second moves the bias estimate, so consecutive buffers were integrated with
+// different guesses c̄ and the join first moves the second one to the first's c̄ (to first order).
+TEST_CASE("problem: a dual-rate window joins the IMU factors around a thinned keyframe") {
+  using DualRate = imupose::Estimator<DualRateWindow>;
+  imupose::AtRest imu;
+  auto p = imupose::params<DualRate>(0.5);
+  p.manager.window = 12;
+  p.manager.recent = 4;
+  p.manager.rate = 2;
+  DualRate est(p);
+  const PoseMeasurement<Space3d> fix = imupose::fixAtOrigin();
+  const int n = static_cast<int>(20.0 * imu.rate);
+  REQUIRE(est.process<"imu">(imu.stamp(0), imu.sample()) == motion::Status::kOk);
+  std::size_t calib_moves = 0;
+  for (int k = 1; k <= n; ++k) {
+    REQUIRE(est.process<"imu">(imu.stamp(k), imu.sample()) == motion::Status::kOk);
+    // Fixes only on the dense part's first second, then every 2 s: the sparse part needs motion.
+    if (k % 400 == 0 || k <= 200) {
+      if (k % 20 == 0) REQUIRE(est.process<"pose">(imu.stamp(k), fix) == motion::Status::kOk);
+    }
+    if (k % 200 == 0) REQUIRE(est.solve().solved);
+  }
+  REQUIRE(est.tree().check().ok());
+  CHECK(est.tree().numFrames() == 12);
+  using Motion = ImuProcessor::Factor;
+  CHECK(est.manager().joined_total > 0);
+  CHECK(est.manager().unjoined_total == 0);
+  CHECK(est.tree().factors<Motion>().size() == 11);
+  // Consecutive keyframes are linked by one IMU factor each, and its c̄ is the one the buffer at
+  // the older end was integrated with; the joined ones span 1 s (two 0.5-s buffers) or more.
+  std::vector<double> stamps;
+  for (const auto& [ns, h] : est.tree().trajectory()) stamps.push_back(est.tree().frame(h)->t.seconds());
+  std::set<std::pair<double, double>> linked;
+  Eigen::Matrix<double, 6, 1> first_calib = Eigen::Matrix<double, 6, 1>::Constant(1e9);
+  const motion::NavState<double> at_rest = motion::NavState<double>::identity();
+  est.tree().factors<Motion>().forEach([&](auto, const auto& f) {
+    const auto& m = f.factor.factor().motion();
+    linked.emplace(m.t_origin.seconds(), m.t_end.seconds());
+    if (m.calib != first_calib) ++calib_moves, first_calib = m.calib;
+    // At the truth (at rest, the true bias at both ends) each factor, joined or not, is a draw of
+    // its own noise: its whitened squared residual is χ²(9) (the drift part is 0), below the
+    // 99.9 % quantile 27.9. A join that lost a covariance term or kept the wrong c̄ fails this.
+    const double chi2 = f.factor.factor().residual(at_rest, at_rest, imu.bias, imu.bias).squaredNorm();
+    INFO("factor " << m.t_origin.seconds() << " → " << m.t_end.seconds() << " s: χ² " << chi2);
+    CHECK(chi2 < 27.9);
+  });
+  for (std::size_t i = 1; i < stamps.size(); ++i) CHECK(linked.count({stamps[i - 1], stamps[i]}) == 1);
+  CHECK(stamps[1] - stamps[0] > 0.9);
+  CHECK(calib_moves > 1);  // the factors hold different c̄: the solves moved the guess
+  const SolveReport r = est.solve();
+  INFO(r.brief);
+  REQUIRE(r.solved);
+  // At rest: the whole window, sparse part included, stays at the origin.
+  for (const auto& [ns, h] : est.tree().trajectory()) {
+    const auto& f = *est.tree().frame(h);
+    INFO("t " << f.t.seconds());
+    CHECK(f.blocks.state.get<key::P>().coeffs().norm() < 0.05);
+    CHECK(f.blocks.state.get<key::V>().coeffs().norm() < 0.05);
+  }
 }
 
 // plugins/imu's "Minimal use" block (cmake/check_doc_snippets.cmake compares them), on this file's Problem.

@@ -8,6 +8,8 @@
 
 #include <map>
 #include <optional>
+#include <set>
+#include <utility>
 #include <sstream>
 
 namespace wolfpack::test {
@@ -363,8 +365,28 @@ TEST_CASE("problem: a dual-rate window keeps recent keyframes dense and older on
   REQUIRE(stamps.size() == 8);
   for (std::size_t i = 6; i < 8; ++i) CHECK(stamps[i] - stamps[i - 1] == Approx(1.0));
   for (std::size_t i = 1; i < 6; ++i) CHECK(stamps[i] - stamps[i - 1] == Approx(2.0));
+  // Issue 11: the motion factors around a thinned keyframe are joined into one, so every pair of
+  // consecutive keyframes, dense or sparse, is linked by motion (before: the sparse part had none).
+  using Motion = Odom2dProcessor::Factor;
+  CHECK(est.manager().joined_total > 0);
+  CHECK(est.manager().unjoined_total == 0);
+  CHECK(est.tree().factors<Motion>().size() == 7);
+  std::set<std::pair<double, double>> linked;
+  est.tree().factors<Motion>().forEach([&](auto, const auto& f) {
+    const auto* a = est.tree().frame(f.owner[kFirstFramePlaceAt<Motion, 0>].template as<hello::Estimator::FrameT>());
+    const auto* b = est.tree().frame(f.owner[kFirstFramePlaceAt<Motion, 1>].template as<hello::Estimator::FrameT>());
+    REQUIRE((a && b));
+    linked.emplace(a->t.seconds(), b->t.seconds());
+  });
+  for (std::size_t i = 1; i < 8; ++i) CHECK(linked.count({stamps[i - 1], stamps[i]}) == 1);
   const SolveReport r = est.solve();
+  INFO(r.brief);
   CHECK(r.solved);
+  CHECK(r.final_cost < 1e-10);  // noiseless data: the joined deltas are the odometry between them
+  for (const auto& [ns, h] : est.tree().trajectory()) {
+    const auto& f = *est.tree().frame(h);
+    CHECK((f.blocks.state.get<key::P>().coeffs() - World::pose(f.t.seconds()).p).norm() < 1e-6);
+  }
 }
 
 // Issue 11: remove_orphan_landmarks deleted the landmarks of the initial map that no keyframe had

@@ -110,18 +110,35 @@ struct FrameCountImpl<meta::TypeList<Ps...>> {
 
 namespace detail {
 template <class Place, std::size_t I>
+inline constexpr bool kIsFrameBlockAt = false;
+template <class K, std::size_t I>
+inline constexpr bool kIsFrameBlockAt<FrameBlock<K, I>, I> = true;
+template <class Place, std::size_t I>
 inline constexpr bool kIsCaptureBlockAt = false;
 template <class K, std::size_t I>
 inline constexpr bool kIsCaptureBlockAt<CaptureBlock<K, I>, I> = true;
-template <class List, std::size_t I>
-inline constexpr bool kCaptureBlockAtImpl = false;
-template <class... Ps, std::size_t I>
-inline constexpr bool kCaptureBlockAtImpl<meta::TypeList<Ps...>, I> = (kIsCaptureBlockAt<Ps, I> || ...);
+template <class List, std::size_t I, bool kCapture>
+struct FirstPlaceAt;
+template <class... Ps, std::size_t I, bool kCapture>
+struct FirstPlaceAt<meta::TypeList<Ps...>, I, kCapture> {
+  static constexpr std::size_t value = [] {
+    constexpr bool hit[] = {(kCapture ? kIsCaptureBlockAt<Ps, I> : kIsFrameBlockAt<Ps, I>)..., false};
+    std::size_t k = 0;
+    while (k < sizeof...(Ps) && !hit[k]) ++k;
+    return k;
+  }();
+};
 }  // namespace detail
 
+/// The index of a factor's first FrameBlock<K, I> (CaptureBlock<K, I>) place: the place whose owner
+/// is its I-th frame (the capture at it); the number of places when it has none.
+template <class Factor, std::size_t I>
+inline constexpr std::size_t kFirstFramePlaceAt = detail::FirstPlaceAt<typename Factor::Blocks, I, false>::value;
+template <class Factor, std::size_t I>
+inline constexpr std::size_t kFirstCapturePlaceAt = detail::FirstPlaceAt<typename Factor::Blocks, I, true>::value;
 /// Whether a factor has a block of the capture at its I-th frame (a CaptureBlock<K, I> place).
 template <class Factor, std::size_t I>
-inline constexpr bool kHasCaptureBlockAt = detail::kCaptureBlockAtImpl<typename Factor::Blocks, I>;
+inline constexpr bool kHasCaptureBlockAt = kFirstCapturePlaceAt<Factor, I> < meta::Size<typename Factor::Blocks>;
 
 namespace detail {
 template <class Place>

@@ -73,6 +73,7 @@ class MotionFactor {
 
   bool valid() const { return valid_; }
   const PreintegratedMotion<Model>& motion() const { return motion_; }
+  const Model& model() const { return model_; }
   const SqrtInfo& sqrtInfo() const { return W_; }
 
   Residual residual(const State& x_i, const State& x_j, const Calib& c_i, const Calib& c_j,

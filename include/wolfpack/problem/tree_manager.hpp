@@ -10,10 +10,9 @@
 //                   observed are removed (`remove_orphan_landmarks`), unless they carry a fixed
 //                   block or a prior (a known map) — a landmark not observed yet always stays.
 //   DualRateWindow  keeps the newest `recent` keyframes dense and, older than those, one keyframe
-//                   in `rate`, up to `window` keyframes in all. Removing a keyframe removes the
-//                   motion factors on both sides of it (WOLF merges them into one; not done
-//                   yet), so the thinned part is held by its other factors (absolute fixes,
-//                   landmarks) and by the fix/prior on the oldest.
+//                   in `rate`, up to `window` keyframes in all. The motion factors on both sides
+//                   of a thinned keyframe are joined into one (motion::join, as WOLF merges
+//                   them), so the sparse part stays connected by motion.
 // Memory stays bounded: removed nodes free pool slots that the next keyframe reuses.
 //
 // WARNING
@@ -25,13 +24,18 @@
 // active blocks are fixed or carry a prior; tree.check() still holds.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/meta/type_list.hpp>
+#include <wolfpack/motion/motion_factor.hpp>
+#include <wolfpack/motion/preintegrator.hpp>
+#include <wolfpack/motion/status.hpp>
 #include <wolfpack/tree/tree.hpp>
 
 #include <Eigen/Core>
 
 #include <cstddef>
 #include <iterator>
+#include <type_traits>
 #include <vector>
 
 namespace wolfpack {
@@ -72,6 +76,91 @@ struct WindowCommon {
       }
     });
   }
+  // Before keyframe `mid` leaves from inside the chain: each pair of motion factors prev → mid →
+  // next of one kind becomes one prev → next factor (motion::join; the second buffer moved to the
+  // first's calibration guess c̄ to first order when they differ), on a new feature of the second
+  // one's capture, so the chain stays connected. Returns how many pairs were joined; a pair that
+  // cannot be (not consecutive) is counted in `unjoined` and goes with `mid` as before.
+  template <class TreeT>
+  static std::size_t joinMotionAround(TreeT& tree, tree::Handle<typename TreeT::FrameT> mid, std::size_t& unjoined) {
+    const auto* m = tree.frame(mid);
+    if (!m) return 0;
+    const tree::NodeRef mid_ref = TreeT::ref(mid);
+    std::size_t joined = 0;
+    const std::vector<tree::NodeRef> around = m->constrained_by;  // the tree changes below
+    meta::forEach<typename TreeT::FactorKinds>([&](auto kind) {
+      using F = typename decltype(kind)::type;
+      if constexpr (requires(const F& f) { f.factor().motion(); }) {
+        using FactorT = typename TreeT::template FactorT<F>;
+        constexpr std::size_t kI = kFirstFramePlaceAt<F, 0>, kJ = kFirstFramePlaceAt<F, 1>;
+        const FactorT* in = nullptr;   // prev → mid
+        const FactorT* out = nullptr;  // mid → next
+        for (const tree::NodeRef& r : around) {
+          if (r.kind != tree::NodeKind::kFactor || r.type != TreeT::template kFactorIndex<F>) continue;
+          const FactorT* f = tree.factor(r.template as<FactorT>());
+          if (!f) continue;
+          if (f->owner[kJ] == mid_ref) in = f;
+          if (f->owner[kI] == mid_ref) out = f;
+        }
+        if (!in || !out) return;
+        const auto& model = in->factor.factor().model();
+        using Model = std::remove_cvref_t<decltype(model)>;
+        motion::PreintegratedMotion<Model> a = in->factor.factor().motion(), b = out->factor.factor().motion(), ab;
+        if (b.calib != a.calib) {
+          b.delta = b.corrected(a.calib);
+          b.calib = a.calib;
+        }
+        const auto* out_feat = tree.feature(out->feature);
+        if (!out_feat || motion::join(model, a, b, ab) != motion::Status::kOk) {
+          ++unjoined;
+          return;
+        }
+        const motion::MotionFactor<Model> mf(model, ab);
+        if (!mf.valid()) {
+          ++unjoined;
+          return;
+        }
+        tree::Links<F, typename TreeT::FrameT> links;
+        links.frames = {in->owner[kI].template as<typename TreeT::FrameT>(), out->owner[kJ].template as<typename TreeT::FrameT>()};
+        if constexpr (kHasCaptureBlockAt<F, 0>) links.captures[0] = in->owner[kFirstCapturePlaceAt<F, 0>];
+        if constexpr (kHasCaptureBlockAt<F, 1>) links.captures[1] = out->owner[kFirstCapturePlaceAt<F, 1>];
+        const tree::NodeRef cap = out_feat->capture;
+        const tree::Loss loss = out->loss;
+        const auto feat = tree.addFeature(cap, ab.delta.minus(Model::Delta::identity()), ab.covariance);
+        bool made = false;
+        meta::withIndex<TreeT::kNumSensors>(cap.type, [&](auto s) {
+          if constexpr (holdsBlocksOf<typename TreeT::template SensorT<decltype(s)::value>::Policy, F>())
+            made = static_cast<bool>(tree.template addFactor<decltype(s)::value>(feat, F(mf), links, loss));
+        });
+        if (!made) {
+          tree.remove(TreeT::ref(feat));
+          ++unjoined;
+          return;
+        }
+        tree.withCapture(cap, [&](auto& c) {  // what print() shows of the capture's motion
+          c.motion.delta = ab.delta.minus(Model::Delta::identity());
+          c.motion.calib = ab.calib;
+        });
+        ++joined;
+      }
+    });
+    return joined;
+  }
+
+  // Whether a sensor policy has the keys of F's capture and sensor places (it can own F).
+  template <class SensorPolicy, class F>
+  static constexpr bool holdsBlocksOf() {
+    bool ok = true;
+    meta::forEach<typename F::Blocks>([&](auto place) {
+      using P = typename decltype(place)::type;
+      if constexpr (requires { P::kFrame; typename P::KeyType; } && !detail::kIsFrameBlockAt<P, P::kFrame>)
+        ok = ok && meta::Contains<typename P::KeyType, typename SensorPolicy::DynamicKeys>;
+      else if constexpr (std::is_same_v<P, SensorBlock<typename P::KeyType>>)
+        ok = ok && meta::Contains<typename P::KeyType, typename SensorPolicy::StaticKeys>;
+    });
+    return ok;
+  }
+
   // The landmarks that some factor constrains now: the candidates for removeOrphanedLandmarks.
   template <class TreeT>
   static void constrainedLandmarks(TreeT& tree, std::vector<tree::NodeRef>& out) {
@@ -155,7 +244,9 @@ struct DualRateWindow {
     if (params.rate > 1 && traj.size() > params.recent) {
       auto it = std::prev(traj.end(), static_cast<std::ptrdiff_t>(params.recent + 1));
       if (count_ % params.rate != 0 && it != traj.begin()) {
-        tree.remove(TreeT::ref(it->second));
+        const auto thinned = it->second;
+        joined_total += detail::WindowCommon::joinMotionAround(tree, thinned, unjoined_total);
+        tree.remove(TreeT::ref(thinned));
         ++removed_total;
       }
     }
@@ -169,6 +260,8 @@ struct DualRateWindow {
 
   Params params{};
   std::size_t removed_total = 0;
+  std::size_t joined_total = 0;    // motion factor pairs joined around a thinned keyframe
+  std::size_t unjoined_total = 0;  // pairs that could not be joined: removed with the keyframe
 
  private:
   std::size_t count_ = 0;
