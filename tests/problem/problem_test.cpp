@@ -6,6 +6,10 @@
 
 #include <wolfpack/tree/tree_io.hpp>
 
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -116,6 +120,49 @@ TEST_CASE("problem: hello world — odometry keyframes, range-bearing joins them
   motion::Pose2<double> x;
   REQUIRE(est.state(at(10.05), x));
   CHECK((x.p - World::pose(10.05).p).norm() < 1e-6);
+}
+
+// Issue 11: the covariance was one block's marginal only. The joint covariance of several blocks
+// (two keyframes, the sensor's extrinsics, a fixed block) holds the cross terms.
+TEST_CASE("problem: the back-end answers the joint covariance of a set of blocks, cross terms included") {
+  World w;
+  std::mt19937 rng(7);
+  Estimator est(hello::params(/*estimate_extrinsics=*/true));
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  run(est, w, 10.0, &rng);
+  REQUIRE(est.solve().solved);
+  const auto& traj = est.tree().trajectory();
+  const tree::NodeRef a = Estimator::TreeT::ref(std::next(traj.begin(), 4)->second);
+  const tree::NodeRef b = Estimator::TreeT::ref(std::next(traj.begin(), 5)->second);
+  const tree::NodeRef rb = Estimator::TreeT::sensorRef(1);
+  // P of keyframes 4 and 5 (2 + 2), the extrinsic position (2), the fixed extrinsic orientation (1).
+  const std::vector<tree::BlockRef> blocks{{a, 0}, {b, 0}, {rb, 0}, {rb, 1}};
+  Eigen::MatrixXd P;
+  REQUIRE(est.backend().covariance(est.tree(), blocks, P));
+  REQUIRE(P.rows() == 7);
+  REQUIRE(P.cols() == 7);
+  INFO("joint covariance\n" << P);
+  CHECK((P - P.transpose()).norm() <= 1e-12 * P.norm());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(P.topLeftCorner<6, 6>());
+  CHECK(eig.eigenvalues().minCoeff() > 0.0);  // the estimated blocks are determined
+  CHECK(P.row(6).norm() == 0.0);              // the fixed one has no uncertainty
+  CHECK(P.col(6).norm() == 0.0);
+  // Its diagonal blocks are the single-block marginals.
+  for (int i = 0; i < 3; ++i) {
+    Eigen::MatrixXd Pi;
+    REQUIRE(est.backend().covariance(est.tree(), blocks[i].owner, blocks[i].key, Pi));
+    CHECK((P.block<2, 2>(2 * i, 2 * i) - Pi).norm() <= 1e-9 * Pi.norm());
+  }
+  // Consecutive keyframes of an odometry chain move together: their x (and y) are correlated.
+  const double corr_x = P(0, 2) / std::sqrt(P(0, 0) * P(2, 2)), corr_y = P(1, 3) / std::sqrt(P(1, 1) * P(3, 3));
+  CHECK(corr_x > 0.5);
+  CHECK(corr_y > 0.5);
+  // Refused: a block twice, a block not in the solver.
+  const std::vector<tree::BlockRef> twice{{a, 0}, {a, 0}};
+  CHECK_FALSE(est.backend().covariance(est.tree(), twice, P));
+  const std::vector<tree::BlockRef> absent{{a, 0}, {tree::NodeRef{}, 0}};
+  CHECK_FALSE(est.backend().covariance(est.tree(), absent, P));
+  CHECK(P.rows() == 7);  // untouched
 }
 
 TEST_CASE("problem: a keyframe voted inside the odometry buffer splits it there") {

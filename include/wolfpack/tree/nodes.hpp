@@ -111,6 +111,13 @@ struct Frame {
 };
 
 /// What a motion capture shows when printed: its buffer, delta and calibration.
+/// One state block of the tree: its owner (frame, capture, landmark, sensor) and its index among the
+/// owner's keys (what Tree::serialOf and a back-end's covariance queries take).
+struct BlockRef {
+  NodeRef owner;
+  std::size_t key = 0;
+};
+
 struct MotionSummary {
   std::size_t buffer_size = 0;
   Eigen::VectorXd delta;  // the delta as a tangent vector, Δ ⊖ identity

@@ -282,4 +282,28 @@ bool EngineCore::covariance(std::uint64_t serial, Eigen::MatrixXd& out) {
   return true;
 }
 
+bool EngineCore::jointCovariance(std::span<const std::uint64_t> serials, Eigen::MatrixXd& out) {
+  std::unique_lock lock(impl_->mutex);
+  impl_->done.wait(lock, [&] { return !impl_->solving && !impl_->requested; });
+  ::ceres::Problem& problem = impl_->problem;
+  std::vector<const double*> blocks;
+  int n = 0;
+  for (const std::uint64_t serial : serials) {
+    auto it = impl_->mirror.find(serial);
+    if (serial == 0 || it == impl_->mirror.end()) return false;
+    const double* x = it->second.values.data();
+    if (std::find(blocks.begin(), blocks.end(), x) != blocks.end()) return false;
+    blocks.push_back(x);
+    n += problem.ParameterBlockTangentSize(x);
+  }
+  if (blocks.empty()) return false;
+  ::ceres::Covariance::Options opt;
+  ::ceres::Covariance cov(opt);
+  if (!cov.Compute(blocks, &problem)) return false;
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> m(n, n);
+  if (!cov.GetCovarianceMatrixInTangentSpace(blocks, m.data())) return false;
+  out = m;
+  return true;
+}
+
 }  // namespace wolfpack::ceres_backend

@@ -19,6 +19,8 @@
 //   SolveReport r = est.solve();            // synchronous
 //   est.startSolve(); … est.poll();         // threaded (Params::threaded = true)
 //   Eigen::MatrixXd P; est.backend().covariance(est.tree(), owner, key, P);
+//   std::vector<tree::BlockRef> blocks{{frame, 0}, {landmark, 0}};     // joint, with cross terms
+//   est.backend().covariance(est.tree(), blocks, P);
 //
 // Invariants: the mirror holds exactly the tree's active blocks and its factors after each drain;
 // the solver thread touches only the mirror and its queues (guarded by one mutex); results reach a
@@ -45,6 +47,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <type_traits>
 #include <unordered_map>
 #include <unordered_set>
@@ -120,6 +123,15 @@ class Engine {
   /// or Ceres cannot compute it (rank deficient).
   bool covariance(TreeT& tree, tree::NodeRef owner, std::size_t key, Eigen::MatrixXd& out) {
     return core_.covariance(tree.serialOf(owner, key), out);
+  }
+  /// The joint tangent covariance of several active blocks — a frame's P and O, a landmark, the
+  /// calibration — with their cross terms, rows in the given order; a fixed block's rows and columns
+  /// are zero. False if one is not in the solver (or appears twice) or Ceres cannot compute it.
+  bool covariance(TreeT& tree, std::span<const tree::BlockRef> blocks, Eigen::MatrixXd& out) {
+    std::vector<std::uint64_t> serials;
+    serials.reserve(blocks.size());
+    for (const tree::BlockRef& b : blocks) serials.push_back(tree.serialOf(b.owner, b.key));
+    return core_.jointCovariance(serials, out);
   }
 
  private:

@@ -29,6 +29,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -108,6 +109,10 @@ class EngineCore {
   /// The tangent covariance of the block with this serial after a solve; false if it is not in the
   /// solver, constant, or Ceres cannot compute it (rank deficient).
   bool covariance(std::uint64_t serial, Eigen::MatrixXd& out);
+  /// The joint tangent covariance of these blocks, in this order (cross terms included); a constant
+  /// block's rows and columns are zero. False if one is not in the solver, appears twice, or Ceres
+  /// cannot compute it; `out` is then untouched.
+  bool jointCovariance(std::span<const std::uint64_t> serials, Eigen::MatrixXd& out);
 
  private:
   struct Impl;
