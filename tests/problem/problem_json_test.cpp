@@ -443,8 +443,8 @@ TEST_CASE("problem json: a tree manager's parameters, and no solver for a Proble
                           "tree_manager": {"window": 1}})") ==
         "[wolfpack.param.range] /tree_manager/window: must be >= 2, got 1");
   CHECK(windowedError(R"({"first_frame": {"mode": "fix"}, "sensors": {"odom": {"processors": {"odom2d": {}}}},
-                          "tree_manager": {"oldest": "marginalize"}})") ==
-        "[wolfpack.param.range] /tree_manager/oldest: must be one of \"fix\", \"prior\", got \"marginalize\"");
+                          "tree_manager": {"oldest": "marginalise"}})") ==
+        "[wolfpack.param.range] /tree_manager/oldest: must be one of \"fix\", \"prior\", \"marginalize\", got \"marginalise\"");
 
   params::Reader dual(params::parse(R"({"window": 12, "recent": 4, "rate": 2, "oldest": "fix"})"));
   const DualRateWindow::Params d = dual.as<DualRateWindow::Params>();

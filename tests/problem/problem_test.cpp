@@ -4,6 +4,7 @@
 
 #include "problem/hello_world.hpp"
 
+#include <wolfpack/tree/tree_dot.hpp>
 #include <wolfpack/tree/tree_io.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -434,6 +435,20 @@ TEST_CASE("problem: a dual-rate window keeps recent keyframes dense and older on
     const auto& f = *est.tree().frame(h);
     CHECK((f.blocks.state.get<key::P>().coeffs() - World::pose(f.t.seconds()).p).norm() < 1e-6);
   }
+  // The oldest marginalized instead of fixed: one prior holds what the keyframes before it knew.
+  p.manager.oldest = OldestPolicy::kMarginalize;
+  E marg(p);
+  marg.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  run(marg, w, 20.0);
+  REQUIRE(marg.tree().check().ok());
+  CHECK(marg.tree().numFrames() == 8);
+  CHECK(marg.manager().marginalized_total > 0);
+  CHECK(marg.manager().marginalize_failed == 0);
+  CHECK(marg.tree().factors<MarginalPrior>().size() == 1);
+  const SolveReport rm = marg.solve();
+  INFO(rm.brief);
+  CHECK(rm.solved);
+  CHECK(rm.final_cost < 1e-10);
 }
 
 // Issue 11: remove_orphan_landmarks deleted the landmarks of the initial map that no keyframe had
@@ -466,7 +481,7 @@ TEST_CASE("problem: tree managers keep the initial map until observed, and a kno
     CHECK(count[9] == 1);
     CHECK(est.manager().removed_total > 50);
     // 2, 3 and 4, each twice: an estimated landmark leaves with the last keyframe that saw it and is
-    // made anew at its next sighting (no marginalization yet); the map's 0, 1 and 9 are never made.
+    // made anew at its next sighting (with oldest: fix; kMarginalize keeps it); the map's 0, 1 and 9 are never made.
     CHECK(est.template processor<1>().landmarksCreated() == 6);
     const SolveReport r = est.solve();
     INFO(r.brief);
@@ -577,6 +592,104 @@ TEST_CASE("problem: an absolute processor's factor on a per-capture parameter is
         CHECK((f.blocks.state.get<key::P>().coeffs() - World::pose(f.t.seconds()).p).norm() < 1e-6);
       }
   }
+}
+
+// Issue 11: marginalization. On noiseless data every solve lands on the truth, so each keyframe is
+// marginalized at the truth and the window's information is the batch's exactly: the newest
+// keyframe's covariance in a 5-keyframe marginalizing window equals the one of KeepAll over the
+// whole run; a window that fixes its oldest keyframe instead is overconfident.
+TEST_CASE("problem: a marginalizing window keeps the batch's information; fixing the oldest does not") {
+  World w;
+  auto drive = [&](auto& est) {
+    est.template process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+    std::size_t kfs = est.keyframesMade();
+    for (int k = 1; k <= 120; ++k) {
+      const double t0 = 0.1 * (k - 1), t1 = 0.1 * k;
+      REQUIRE(est.template process<"odom">(at(t1), World::increment(t0, t1)) == motion::Status::kOk);
+      if (k % 10 == 0) {
+        const auto obs = w.observe(t1);
+        REQUIRE(est.template process<"rb">(at(t1), std::span<const RangeBearingObservation>(obs)) == motion::Status::kOk);
+      }
+      if (est.keyframesMade() != kfs) {
+        kfs = est.keyframesMade();
+        const SolveReport r = est.solve();
+        INFO(r.brief);
+        REQUIRE(r.solved);
+        REQUIRE(est.tree().check().ok());
+      }
+    }
+  };
+  auto newestCovariance = [](auto& est) {
+    using TreeT = typename std::remove_reference_t<decltype(est)>::TreeT;
+    const tree::NodeRef last = TreeT::ref(est.tree().lastFrame());
+    const std::vector<tree::BlockRef> blocks{{last, 0}, {last, 1}};
+    Eigen::MatrixXd P;
+    REQUIRE(est.backend().covariance(est.tree(), blocks, P));
+    return P;
+  };
+  Estimator batch(hello::params(false));
+  drive(batch);
+  const Eigen::MatrixXd P_batch = newestCovariance(batch);
+
+  using E = hello::EstimatorWith<SlidingWindow>;
+  auto p = hello::params<E>(false);
+  p.manager.window = 5;
+  p.manager.oldest = OldestPolicy::kMarginalize;
+  E window(p);
+  drive(window);
+  CHECK(window.tree().numFrames() == 5);
+  CHECK(window.manager().marginalized_total == 8);
+  CHECK(window.manager().marginalize_failed == 0);
+  CHECK(window.tree().factors<MarginalPrior>().size() == 1);  // each slide replaces the last one
+  const Eigen::MatrixXd P_window = newestCovariance(window);
+  INFO("batch\n" << P_batch << "\nmarginalizing window\n" << P_window);
+  CHECK((P_window - P_batch).norm() <= 1e-6 * P_batch.norm());
+  for (const auto& [ns, h] : window.tree().trajectory()) {
+    const auto& f = *window.tree().frame(h);
+    CHECK((f.blocks.state.get<key::P>().coeffs() - World::pose(f.t.seconds()).p).norm() < 1e-6);
+  }
+  CHECK(window.tree().landmarks<PointLandmark2d>().size() == 5);
+  // The prior is in the printed tree and in the factor graph.
+  std::ostringstream printed, dot;
+  tree::print(printed, window.tree(), {.depth = 4});
+  tree::writeDot(dot, window.tree());
+  CHECK(printed.str().find("Priors") != std::string::npos);
+  CHECK(dot.str().find("MarginalPrior") != std::string::npos);
+
+  // The old anchoring: the new oldest fixed at its estimate, the information before it dropped.
+  p.manager.oldest = OldestPolicy::kFix;
+  E fixed(p);
+  drive(fixed);
+  const Eigen::MatrixXd P_fixed = newestCovariance(fixed);
+  INFO("fixed\n" << P_fixed);
+  CHECK(P_fixed.trace() < 0.5 * P_batch.trace());
+}
+
+// The prior's residual and its tangent Jacobians (the shared checker), at its linearization point
+// (r = r̄ = 0) and off it, on a vector block and a rotation block.
+TEST_CASE("factor: MarginalPrior's residual is r̄ + J (x ⊖ x̄), its Jacobians checked") {
+  MarginalPrior f;
+  const lie::R2d p_bar(Eigen::Vector2d(1.0, -2.0));
+  const lie::SO2d o_bar(0.3);
+  f.blocks = {{2, 2, p_bar.coeffs(), &MarginalPrior::minusOf<lie::R2d>}, {1, 2, o_bar.coeffs(), &MarginalPrior::minusOf<lie::SO2d>}};
+  f.J = (Eigen::Matrix3d() << 2.0, 0.5, -1.0, 0.0, 3.0, 0.7, 0.0, 0.0, 1.5).finished();
+  f.r_bar = Eigen::Vector3d::Zero();
+  auto res = [&](const lie::R2d& p, const lie::SO2d& o) {
+    const double* x[] = {p.coeffs().data(), o.coeffs().data()};
+    Eigen::Vector3d r;
+    REQUIRE(f.evaluate(x, r.data(), nullptr));
+    return r;
+  };
+  CHECK(res(p_bar, o_bar).norm() == 0.0);
+  const lie::R2d p(Eigen::Vector2d(1.2, -2.1));
+  const lie::SO2d o(0.8);
+  CHECK((res(p, o) - f.J * Eigen::Vector3d(0.2, -0.1, 0.5)).norm() < 1e-12);
+  const double* x[] = {p.coeffs().data(), o.coeffs().data()};
+  Eigen::Vector3d r;
+  Eigen::MatrixXd J[2];
+  REQUIRE(f.evaluate(x, r.data(), J));
+  checkJacobian(Eigen::Matrix<double, 3, 2>(J[0]), [&](const lie::R2d& p_) { return res(p_, o); }, p);
+  checkJacobian(Eigen::Matrix<double, 3, 1>(J[1]), [&](const lie::SO2d& o_) { return res(p, o_); }, o);
 }
 
 // Issue 14: startSolve() on a back-end without a solver thread set a request nobody served, and

@@ -251,4 +251,11 @@ struct Composition {
   }();
 };
 
+/// A composition whose tree also holds the factor kinds a tree manager makes (Manager::Factors: the
+/// marginalization prior of SlidingWindow and DualRateWindow), after the processors' ones.
+template <class C, class ManagerFactors>
+struct CompositionWith : C {
+  using FactorKinds = meta::Unique<meta::Concat<typename C::FactorKinds, ManagerFactors>>;
+};
+
 }  // namespace wolfpack

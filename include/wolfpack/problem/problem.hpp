@@ -100,6 +100,16 @@ struct CompositionOf<Space, meta::TypeList<Ss...>> {
   using type = Composition<Space, Ss...>;
 };
 
+template <class Manager>
+struct ManagerFactors {
+  using type = meta::TypeList<>;
+};
+template <class Manager>
+  requires requires { typename Manager::Factors; }
+struct ManagerFactors<Manager> {
+  using type = typename Manager::Factors;
+};
+
 template <class Other>
 struct CheckOtherParts {
   static_assert(meta::Size<Other> == 0,
@@ -140,8 +150,9 @@ class Problem {
 
  public:
   using SpaceType = Space;
-  using Composition = typename detail::CompositionOf<Space, meta::Filter<detail::IsSensorPart, PartList>>::type;
   using Manager = typename detail::FirstOr<meta::Filter<detail::IsManagerPart, PartList>, KeepAll>::type;
+  using Composition = CompositionWith<typename detail::CompositionOf<Space, meta::Filter<detail::IsSensorPart, PartList>>::type,
+                                      typename detail::ManagerFactors<Manager>::type>;
   using BackendSlot = typename detail::FirstOr<meta::Filter<detail::IsBackendPart, PartList>, NoBackend>::type;
   static_assert(meta::Size<meta::Filter<detail::IsManagerPart, PartList>> <= 1,
                 "wolfpack::Problem<Space, Parts...>: give at most one tree manager");

@@ -44,7 +44,7 @@
 //     FeatureTracker     {"time_tolerance", "min_tracks", "max_time_span", "max_new_features", "loss": <loss>}
 //     LoopCloser         {"time_tolerance", "min_keyframes_apart", "min_similarity", "max_distance",
 //                         "loss": <loss>}
-//   <manager> SlidingWindow  {"window", "oldest": "fix" | "prior", "prior_sigma", "remove_orphan_landmarks"}
+//   <manager> SlidingWindow  {"window", "oldest": "fix" | "prior" | "marginalize", "prior_sigma", "remove_orphan_landmarks"}
 //             DualRateWindow the same and {"recent", "rate"}
 //   <backend> CeresBackend   its own reader, solver/ceres/backend_params_json.hpp (keys listed there)
 // The rules (units, ranges) are those written next to each field in its struct; docs/json.md has a
@@ -140,8 +140,8 @@ struct EnumNames<PriorMode> {
 };
 template <>
 struct EnumNames<OldestPolicy> {
-  static constexpr std::array<std::pair<std::string_view, OldestPolicy>, 2> kNames{
-      {{"fix", OldestPolicy::kFix}, {"prior", OldestPolicy::kPrior}}};
+  static constexpr std::array<std::pair<std::string_view, OldestPolicy>, 3> kNames{
+      {{"fix", OldestPolicy::kFix}, {"prior", OldestPolicy::kPrior}, {"marginalize", OldestPolicy::kMarginalize}}};
 };
 template <>
 struct EnumNames<tree::Loss::Kind> {

@@ -4,9 +4,11 @@
 // What: a tree manager is a Problem part with `kIsTreeManager`, a `Params` struct and
 // `keyframeAdded(tree)`, called after every new keyframe has been broadcast and joined.
 //   KeepAll         removes nothing (the default).
-//   SlidingWindow   keeps the newest `window` keyframes; the new oldest keyframe is fixed
-//                   (`oldest: "fix"`) or given a prior at its current estimate with `prior_sigma`
-//                   per key (`oldest: "prior"`); landmarks that only the removed keyframes
+//   SlidingWindow   keeps the newest `window` keyframes; the one leaving is marginalized into a
+//                   Gaussian prior on its Markov blanket (`oldest: "marginalize"`,
+//                   problem/marginalization.hpp: what it knew stays), or the new oldest keyframe is
+//                   fixed (`oldest: "fix"`, the default) or given a prior at its current estimate
+//                   with `prior_sigma` per key (`oldest: "prior"`); landmarks that only the removed keyframes
 //                   observed are removed (`remove_orphan_landmarks`), unless they carry a fixed
 //                   block or a prior (a known map) — a landmark not observed yet always stays.
 //   DualRateWindow  keeps the newest `recent` keyframes dense and, older than those, one keyframe
@@ -16,19 +18,26 @@
 // Memory stays bounded: removed nodes free pool slots that the next keyframe reuses.
 //
 // WARNING
-//  * The new oldest keyframe is fixed (or anchored by a prior) at its current estimate: solve at
-//    least once per window, or keyframes that were never solved get fixed at their dead-reckoned
-//    values (measured: solving every 100 keyframes with a window of 10 diverges).
+//  * With "fix" or "prior" the new oldest keyframe is anchored at its current estimate and the
+//    information before it is dropped: heading and calibration are then only as observable as the
+//    window makes them (imu_gnss, windows of 2–20 keyframes: heading errors of 40–100°; with
+//    "marginalize" 3°). Solve at least once per window, or keyframes that were never solved get
+//    fixed (or marginalized) at their dead-reckoned values.
+//  * A keyframe that cannot be marginalized (no factor can be evaluated) is removed as with "fix"
+//    and counted (marginalize_failed).
 //
 // Invariants: after keyframeAdded, the tree holds at most `window` keyframes; the oldest one's
-// active blocks are fixed or carry a prior; tree.check() still holds.
+// active blocks are fixed, carry a prior, or are held by a marginalization prior; tree.check()
+// still holds.
 #pragma once
 
 #include <wolfpack/factor/factor.hpp>
+#include <wolfpack/factor/marginal_prior.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
 #include <wolfpack/motion/status.hpp>
+#include <wolfpack/problem/marginalization.hpp>
 #include <wolfpack/tree/tree.hpp>
 
 #include <Eigen/Core>
@@ -51,14 +60,31 @@ struct KeepAll {
   void keyframeAdded(TreeT&) {}
 };
 
-/// What the new oldest keyframe gets when the one before it leaves the window.
-enum class OldestPolicy : std::uint8_t { kFix, kPrior };
+/// What happens when the oldest keyframe leaves the window: the new oldest is fixed (kFix) or given
+/// a prior at its estimate (kPrior), or the one leaving is marginalized into a Gaussian prior on its
+/// Markov blanket (kMarginalize, problem/marginalization.hpp), which keeps what it knew.
+enum class OldestPolicy : std::uint8_t { kFix, kPrior, kMarginalize };
 
 namespace detail {
 struct WindowCommon {
-  // Fix, or put a prior at the current value on, every active block of the oldest keyframe.
+  // Removes the oldest keyframe; with kMarginalize, its information stays as a prior on its blanket
+  // (added before the removal, so the blanket stays active). False when it could not be
+  // marginalized (no evaluable factor, nothing left to inform): it is then removed as with kFix.
+  template <class TreeT>
+  static bool removeOldest(TreeT& tree, OldestPolicy policy) {
+    const auto h = tree.firstFrame();
+    bool kept = false;
+    if (policy == OldestPolicy::kMarginalize) {
+      if (auto m = marginalizeFrame(tree, h)) kept = static_cast<bool>(tree.addMarginalPrior(std::move(m->prior), m->blanket));
+    }
+    tree.remove(TreeT::ref(h));
+    return kept;
+  }
+  // Fix, or put a prior at the current value on, every active block of the oldest keyframe; with
+  // kMarginalize nothing (the marginal prior holds it) unless the last marginalization failed.
   template <class TreeT>
   static void anchorOldest(TreeT& tree, OldestPolicy policy, double prior_sigma) {
+    if (policy == OldestPolicy::kMarginalize) return;
     const auto h = tree.firstFrame();
     auto* f = tree.frame(h);
     if (!f) return;
@@ -204,21 +230,33 @@ struct SlidingWindow {
   template <class TreeT>
   void keyframeAdded(TreeT& tree) {
     const std::size_t keep = params.window < 2 ? 2 : params.window;
+    anchor_ = params.oldest;
     if (tree.numFrames() > keep) {
       if (params.remove_orphan_landmarks) detail::WindowCommon::constrainedLandmarks(tree, constrained_);
       while (tree.numFrames() > keep) {
-        tree.remove(TreeT::ref(tree.firstFrame()));
+        removeOldest(tree);
         ++removed_total;
       }
       if (params.remove_orphan_landmarks) detail::WindowCommon::removeOrphanedLandmarks(tree, constrained_);
     }
-    detail::WindowCommon::anchorOldest(tree, params.oldest, params.prior_sigma);
+    detail::WindowCommon::anchorOldest(tree, anchor_, params.prior_sigma);
   }
 
   Params params{};
   std::size_t removed_total = 0;
+  std::size_t marginalized_total = 0;     // keyframes whose information stayed as a prior
+  std::size_t marginalize_failed = 0;     // could not be: removed, and the new oldest fixed
+  using Factors = meta::TypeList<MarginalPrior>;  // the tree holds marginalization priors
 
  private:
+  template <class TreeT>
+  void removeOldest(TreeT& tree) {
+    const bool kept = detail::WindowCommon::removeOldest(tree, params.oldest);
+    marginalized_total += kept;
+    marginalize_failed += params.oldest == OldestPolicy::kMarginalize && !kept;
+    if (params.oldest == OldestPolicy::kMarginalize && !kept) anchor_ = OldestPolicy::kFix;
+  }
+  OldestPolicy anchor_ = OldestPolicy::kFix;  // what anchorOldest does after this slide
   std::vector<tree::NodeRef> constrained_;  // before a slide; its capacity is kept
 };
 
@@ -250,16 +288,21 @@ struct DualRateWindow {
         ++removed_total;
       }
     }
+    OldestPolicy anchor = params.oldest;
     while (tree.numFrames() > (params.window < 2 ? 2 : params.window)) {
-      tree.remove(TreeT::ref(tree.firstFrame()));
+      const bool kept = detail::WindowCommon::removeOldest(tree, params.oldest);
+      marginalized_total += kept;
+      if (params.oldest == OldestPolicy::kMarginalize && !kept) ++marginalize_failed, anchor = OldestPolicy::kFix;
       ++removed_total;
     }
     if (params.remove_orphan_landmarks) detail::WindowCommon::removeOrphanedLandmarks(tree, constrained_);
-    detail::WindowCommon::anchorOldest(tree, params.oldest, params.prior_sigma);
+    detail::WindowCommon::anchorOldest(tree, anchor, params.prior_sigma);
   }
 
   Params params{};
   std::size_t removed_total = 0;
+  std::size_t marginalized_total = 0, marginalize_failed = 0;  // as SlidingWindow's
+  using Factors = meta::TypeList<MarginalPrior>;
   std::size_t joined_total = 0;    // motion factor pairs joined around a thinned keyframe
   std::size_t unjoined_total = 0;  // pairs that could not be joined: removed with the keyframe
 

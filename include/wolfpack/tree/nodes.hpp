@@ -169,6 +169,21 @@ struct FactorNode {
   Loss loss;
   FactorNode(F f, Handle<Feature> feat, Loss l) : factor(std::move(f)), feature(feat), loss(l) {}
 };
+/// A factor whose places are known only at run time (`F::kRunTimePlaces`, factor/marginal_prior.hpp):
+/// the same fields, sized when it is placed (Tree::addMarginalPrior); it hangs from no feature.
+template <class F>
+  requires requires { F::kRunTimePlaces; }
+struct FactorNode<F> {
+  std::uint32_t id = 0;
+  F factor;
+  Handle<Feature> feature;  // null
+  std::vector<NodeRef> owner;
+  std::vector<std::size_t> key;
+  std::vector<double*> data;
+  std::vector<std::uint64_t> serial;
+  Loss loss;
+  FactorNode(F f, Handle<Feature> feat, Loss l) : factor(std::move(f)), feature(feat), loss(l) {}
+};
 
 template <class Space, class L>
 struct LandmarkNode {

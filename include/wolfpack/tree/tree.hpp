@@ -287,19 +287,34 @@ class Tree {
     const NodeRef me = ref(h);
     node.owner = owner;
     node.key = key;
-    for (std::size_t p = 0; p < kPlaces; ++p) {
-      visitBlockSlot(owner[p], key[p], [&](auto& block, std::uint32_t& uses, std::uint64_t& serial) {
-        if (uses++ == 0) {
-          serial = ++next_serial_;
-          events_.push_back({Event::Type::kBlockAdded, serial, owner[p], static_cast<std::uint16_t>(key[p])});
-        }
-        node.data[p] = block.data();
-        node.serial[p] = serial;
-      });
-      if (std::find(owner.begin(), owner.begin() + p, owner[p]) == owner.begin() + p)
-        withConstrainedBy(owner[p], [&](std::vector<NodeRef>& by) { by.push_back(me); });
-    }
+    for (std::size_t p = 0; p < kPlaces; ++p) activatePlace(node, p, me);
     ft->factors.push_back(me);
+    events_.push_back({Event::Type::kFactorAdded, 0, me, 0});
+    return h;
+  }
+
+  /// A factor with run-time places (F::kRunTimePlaces: the marginalization prior) on `blocks`, each
+  /// an existing block; it hangs from no feature. Null (and nothing changes) when a block does not
+  /// exist or F is not a factor kind of this tree.
+  template <class F>
+    requires requires { F::kRunTimePlaces; }
+  Handle<FactorT<F>> addMarginalPrior(F f, const std::vector<BlockRef>& blocks) {
+    for (const BlockRef& b : blocks) {
+      bool found = false;
+      visitBlockSlot(b.owner, b.key, [&](auto&, std::uint32_t&, std::uint64_t&) { found = true; });
+      if (!found) return {};
+    }
+    const Handle<FactorT<F>> h = factors<F>().emplace(std::move(f), Handle<Feature>{}, Loss{});
+    FactorT<F>& node = *factor(h);
+    node.id = nextId(NodeKind::kFactor);
+    const NodeRef me = ref(h);
+    for (std::size_t p = 0; p < blocks.size(); ++p) {
+      node.owner.push_back(blocks[p].owner);
+      node.key.push_back(blocks[p].key);
+      node.data.push_back(nullptr);
+      node.serial.push_back(0);
+      activatePlace(node, p, me);
+    }
     events_.push_back({Event::Type::kFactorAdded, 0, me, 0});
     return h;
   }
@@ -502,6 +517,23 @@ class Tree {
  private:
   std::uint32_t nextId(NodeKind k) { return next_id_[static_cast<std::size_t>(k)]++; }
 
+  // Place p of factor node n (owner and key set): its block gains a use (activated, with a new
+  // serial, on its first), n points at it, and the owner lists n once as constraining it.
+  template <class Node>
+  void activatePlace(Node& n, std::size_t p, NodeRef me) {
+    visitBlockSlot(n.owner[p], n.key[p], [&](auto& block, std::uint32_t& uses, std::uint64_t& serial) {
+      if (uses++ == 0) {
+        serial = ++next_serial_;
+        events_.push_back({Event::Type::kBlockAdded, serial, n.owner[p], static_cast<std::uint16_t>(n.key[p])});
+      }
+      n.data[p] = block.data();
+      n.serial[p] = serial;
+    });
+    if (std::find(n.owner.begin(), n.owner.begin() + static_cast<std::ptrdiff_t>(p), n.owner[p]) ==
+        n.owner.begin() + static_cast<std::ptrdiff_t>(p))
+      withConstrainedBy(n.owner[p], [&](std::vector<NodeRef>& by) { by.push_back(me); });
+  }
+
   bool removeImpl(NodeRef r, bool prune) {
     switch (r.kind) {
       case NodeKind::kFrame: return removeFrame(r.template as<FrameT>());
@@ -523,7 +555,7 @@ class Tree {
     const bool found = visitFactor(r, [&](auto& n) {
       using F = decltype(n.factor);
       feat = n.feature;
-      for (std::size_t p = 0; p < FactorT<F>::kPlaces; ++p) {
+      for (std::size_t p = 0; p < n.owner.size(); ++p) {
         visitBlockSlot(n.owner[p], n.key[p], [&](auto&, std::uint32_t& uses, std::uint64_t& serial) {
           if (--uses == 0) {
             if (!cancelPendingBlock(serial))

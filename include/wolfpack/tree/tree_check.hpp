@@ -95,7 +95,11 @@ CheckReport Tree<C>::check() const {
     (std::get<K>(factors_).forEach([&](auto h, const auto& n) {
       const NodeRef me = ref(h);
       const Feature* ft = feature(n.feature);
-      if (!ft) fail(detail::describe(me) + " hangs from a missing feature");
+      if constexpr (requires { decltype(n.factor)::kRunTimePlaces; }) {  // a marginalization prior: no feature
+        if (ft) fail(detail::describe(me) + " has run-time places but hangs from a feature");
+        if (n.key.size() != n.owner.size() || n.data.size() != n.owner.size() || n.serial.size() != n.owner.size())
+          fail(detail::describe(me) + " has places of different counts");
+      } else if (!ft) fail(detail::describe(me) + " hangs from a missing feature");
       else if (std::count(ft->factors.begin(), ft->factors.end(), me) != 1) fail(detail::describe(me) + " is not listed once by its feature");
       for (std::size_t p = 0; p < n.owner.size(); ++p) {
         bool found = false;

@@ -152,6 +152,21 @@ void print(std::ostream& os, const Tree<C>& tree, const PrintOptions& o = {}) {
       detail::printBy(os, tree, n.constrained_by, o, "  ");
     });
   });
+
+  // Factors that hang from no feature: the marginalization priors.
+  bool header = false;
+  meta::forEach<typename C::FactorKinds>([&](auto t) {
+    using F = typename decltype(t)::type;
+    if constexpr (requires { F::kRunTimePlaces; }) {
+      tree.template factors<F>().forEach([&](auto h, const auto& n) {
+        if (!header) os << "Priors\n", header = true;
+        os << "  " << detail::name(tree, TreeT::ref(h)) << ' ' << detail::kindName<F>() << " rank " << n.factor.residualSize()
+           << " -->";
+        for (std::size_t p = 0; p < n.owner.size(); ++p) os << ' ' << detail::name(tree, n.owner[p]) << '.' << n.key[p];
+        os << '\n';
+      });
+    }
+  });
 }
 
 }  // namespace wolfpack::tree

@@ -38,6 +38,7 @@
 #include <wolfpack/solver/ceres/backend_params.hpp>
 #include <wolfpack/solver/ceres/cost_function.hpp>
 #include <wolfpack/solver/ceres/engine_core.hpp>
+#include <wolfpack/solver/ceres/marginal_prior_cost.hpp>
 #include <wolfpack/solver/ceres/manifold.hpp>
 #include <wolfpack/tree/tree.hpp>
 
@@ -217,7 +218,16 @@ class Engine {
         using F = std::remove_cvref_t<decltype(n.factor)>;
         Op op(Op::Kind::kAddFactor);
         op.factor = e.node;
-        op.cost = std::make_unique<CostFunctionOf<F>>(n.factor);
+        if constexpr (requires { F::kRunTimePlaces; }) {  // the marginalization prior: sizes at run time
+          std::vector<MarginalPriorCost::MinusJacobianFn> M;
+          for (std::size_t p = 0; p < n.owner.size(); ++p)
+            tree.visitBlock(n.owner[p], n.key[p], [&](auto& b) {
+              M.push_back(&MarginalPriorCost::minusJacobianOf<typename std::remove_reference_t<decltype(b)>::Group>);
+            });
+          op.cost = std::make_unique<MarginalPriorCost>(n.factor, std::move(M));
+        } else {
+          op.cost = std::make_unique<CostFunctionOf<F>>(n.factor);
+        }
         op.blocks.assign(n.serial.begin(), n.serial.end());
         op.loss = n.loss;
         out.push_back(std::move(op));

@@ -1,0 +1,271 @@
+// wolfpack/problem/marginalization.hpp — marginalizing a keyframe out of the tree into a Gaussian prior
+// on its Markov blanket (the Schur complement, in square-root form).
+//
+// What: marginalizeFrame(tree, kf) linearizes, at the tree's current values, every factor that
+// constrains keyframe kf or one of its captures (motion, absolute, landmark factors, an earlier
+// marginalization prior) and the priors of kf's own blocks, each whitened and weighted by its robust
+// loss at the current residual (√ρ′, as iteratively reweighted least squares does). With the blocks of
+// kf and its captures as m and every other non-fixed block those factors touch as b (the blanket:
+// the next keyframe, calibrations, static sensor parameters, landmarks), it forms
+//   H = Σ Jᵀ J,  g = Σ Jᵀ r,   H* = H_bb − H_bm H_mm⁺ H_mb,   g* = g_b − H_bm H_mm⁺ g_m
+// and factors H* = U Λ Uᵀ, keeping the eigenvalues above a relative threshold (directions the data
+// do not observe carry no information and stay out): J̄ = Λ^½ Uᵀ, r̄ = Λ^-½ Uᵀ g*. The result is a
+// MarginalPrior r(x_b) = r̄ + J̄ (x_b ⊖ x̄_b) (factor/marginal_prior.hpp) with the blanket's BlockRefs.
+// Tree managers add it (Tree::addMarginalPrior) before they remove kf, so the blanket's blocks stay
+// active throughout.
+//
+// Decision (consistency): J̄ stays the Jacobian at x̄_b, the blanket's values at marginalization
+// (first-estimate Jacobians for the prior), while the other factors on the blanket are relinearized
+// at every solve; the inconsistency this leaves (the prior's null space may differ from theirs) is
+// accepted, as OKVIS and VINS-Mono do, and measured (the NEES test in tests/problem/).
+//
+// Invariants: nothing in the tree changes; a keyframe whose factors cannot be evaluated (a factor
+// refuses, a non-finite value) yields no prior (std::nullopt), and the caller falls back to removal.
+#pragma once
+
+#include <wolfpack/factor/marginal_prior.hpp>
+#include <wolfpack/lie/map.hpp>
+#include <wolfpack/meta/type_list.hpp>
+#include <wolfpack/tree/nodes.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace wolfpack {
+
+struct Marginalized {
+  MarginalPrior prior;
+  std::vector<tree::BlockRef> blanket;  // the prior's blocks, in its order
+  std::size_t factors = 0;              // factors (and block priors) linearized into it
+  int marginalized_dim = 0;             // tangent size of the blocks removed (m)
+};
+
+namespace detail {
+
+// √ρ′(s) of the tree's robust losses (Ceres's definitions, scale a): the IRLS weight of a residual.
+inline double lossWeight(const tree::Loss& loss, double s) {
+  using K = tree::Loss::Kind;
+  const double a = loss.scale, b = a * a;
+  switch (loss.kind) {
+    case K::kNone: return 1.0;
+    case K::kHuber: return s <= b ? 1.0 : std::sqrt(a / std::sqrt(s));
+    case K::kCauchy: return std::sqrt(1.0 / (1.0 + s / b));
+    case K::kSoftLOne: return std::sqrt(1.0 / std::sqrt(1.0 + s / b));
+    case K::kArctan: return std::sqrt(1.0 / (1.0 + (s / a) * (s / a)));
+    case K::kTukey: return s <= b ? 1.0 - s / b : 0.0;
+  }
+  return 1.0;
+}
+
+// One linearized term: its residual and, per place, the block and the tangent Jacobian.
+struct LinearTerm {
+  Eigen::VectorXd r;
+  std::vector<std::uint64_t> serial;  // per place
+  std::vector<Eigen::MatrixXd> J;     // per place, rows × tangent
+};
+
+template <class F, class Node, class... G>
+bool linearizeTyped(const Node& n, LinearTerm& out, meta::TypeList<G...>) {
+  typename F::Residual r;
+  std::tuple<typename F::template Jacobian<G>...> J;
+  const bool ok = [&]<std::size_t... k>(std::index_sequence<k...>) {
+    return n.factor(lie::Map<const G>(n.data[k])..., r, &std::get<k>(J)...);
+  }(std::index_sequence_for<G...>{});
+  if (!ok || !r.allFinite()) return false;
+  out.r = r;
+  out.serial.assign(n.serial.begin(), n.serial.end());
+  out.J.clear();
+  std::apply([&](const auto&... Jk) { (out.J.push_back(Jk), ...); }, J);
+  return true;
+}
+
+template <class Node>
+bool linearizeFactor(const Node& n, LinearTerm& out) {
+  using F = std::remove_cvref_t<decltype(n.factor)>;
+  if constexpr (requires { F::kRunTimePlaces; }) {
+    std::vector<const double*> x(n.data.begin(), n.data.end());
+    out.r.resize(n.factor.residualSize());
+    out.J.assign(n.owner.size(), Eigen::MatrixXd());
+    if (!n.factor.evaluate(x.data(), out.r.data(), out.J.data())) return false;
+    out.serial.assign(n.serial.begin(), n.serial.end());
+  } else {
+    if (!linearizeTyped<F>(n, out, typename F::Groups{})) return false;
+  }
+  const double w = lossWeight(n.loss, out.r.squaredNorm());
+  if (w != 1.0) {
+    out.r *= w;
+    for (auto& J : out.J) J *= w;
+  }
+  for (const auto& J : out.J)
+    if (!J.allFinite()) return false;
+  return true;
+}
+
+struct BlockInfo {
+  tree::BlockRef ref;
+  int tangent = 0, ambient = 0;
+  bool fixed = false;
+  Eigen::VectorXd value;
+  MarginalPrior::MinusFn minus = nullptr;
+  int column = -1;  // in H
+};
+
+}  // namespace detail
+
+/// The prior that keyframe kf's factors leave on its blanket (see the top of this file).
+template <class TreeT>
+std::optional<Marginalized> marginalizeFrame(TreeT& tree, tree::Handle<typename TreeT::FrameT> kf,
+                                             double rank_threshold = 1e-9) {
+  const auto* frame = tree.frame(kf);
+  if (!frame) return std::nullopt;
+  std::vector<tree::NodeRef> m_owners{TreeT::ref(kf)};
+  for (const tree::NodeRef& c : frame->captures) m_owners.push_back(c);
+  auto isM = [&](const tree::NodeRef& o) { return std::find(m_owners.begin(), m_owners.end(), o) != m_owners.end(); };
+
+  // The factors on kf and its captures, each once.
+  std::vector<tree::NodeRef> factors;
+  for (const tree::NodeRef& o : m_owners)
+    tree.withConstrainedBy(o, [&](std::vector<tree::NodeRef>& by) {
+      for (const tree::NodeRef& f : by)
+        if (std::find(factors.begin(), factors.end(), f) == factors.end()) factors.push_back(f);
+    });
+
+  // Blocks by serial, and the linearized terms.
+  std::vector<detail::BlockInfo> blocks;
+  std::vector<std::uint64_t> serials;
+  auto blockOf = [&](std::uint64_t serial, tree::NodeRef owner, std::size_t key) -> detail::BlockInfo& {
+    if (auto it = std::find(serials.begin(), serials.end(), serial); it != serials.end()) return blocks[it - serials.begin()];
+    detail::BlockInfo b;
+    b.ref = {owner, key};
+    tree.visitBlock(owner, key, [&](auto& block) {
+      using G = typename std::remove_reference_t<decltype(block)>::Group;
+      b.tangent = G::kTangentDim;
+      b.ambient = G::kAmbientDim;
+      b.fixed = block.fixed();
+      b.value = Eigen::Map<const Eigen::VectorXd>(block.data(), G::kAmbientDim);
+      b.minus = &MarginalPrior::minusOf<G>;
+    });
+    serials.push_back(serial);
+    blocks.push_back(std::move(b));
+    return blocks.back();
+  };
+  std::vector<detail::LinearTerm> terms;
+  Marginalized out;
+  for (const tree::NodeRef& f : factors) {
+    detail::LinearTerm t;
+    bool ok = false;
+    std::vector<std::pair<tree::NodeRef, std::size_t>> places;
+    tree.visitFactor(f, [&](const auto& n) {
+      ok = detail::linearizeFactor(n, t);
+      for (std::size_t p = 0; p < n.owner.size(); ++p) places.emplace_back(n.owner[p], n.key[p]);
+    });
+    if (!ok) return std::nullopt;
+    for (std::size_t p = 0; p < places.size(); ++p) blockOf(t.serial[p], places[p].first, places[p].second);
+    terms.push_back(std::move(t));
+    ++out.factors;
+  }
+  // The priors of the marginalized blocks themselves: W (x ⊖ mean).
+  for (const tree::NodeRef& o : m_owners) {
+    tree.visitNode(o, [&](auto& n) {
+      if constexpr (requires { n.blocks; }) {
+        n.blocks.forEach([&](auto k, auto, auto& block) {
+          using G = typename std::remove_reference_t<decltype(block)>::Group;
+          const std::uint64_t serial = n.blocks.serial[k.value];
+          if (serial == 0 || block.fixed() || !block.hasPrior()) return;
+          Eigen::Matrix<double, G::kTangentDim, G::kTangentDim> L = block.prior()->covariance.llt().matrixL();
+          const Eigen::Matrix<double, G::kTangentDim, G::kTangentDim> W =
+              L.template triangularView<Eigen::Lower>().solve(Eigen::Matrix<double, G::kTangentDim, G::kTangentDim>::Identity());
+          typename G::Jacobian J_minus;
+          const typename G::Tangent e = G(block.value()).minus(block.prior()->mean, &J_minus);
+          detail::LinearTerm t;
+          t.r = W * e;
+          t.serial = {serial};
+          t.J = {Eigen::MatrixXd(W * J_minus)};
+          blockOf(serial, o, k.value);
+          terms.push_back(std::move(t));
+          ++out.factors;
+        });
+      }
+    });
+  }
+
+  // Columns: m first, then b; fixed blocks are constants (no column).
+  int dim_m = 0, dim = 0;
+  for (auto& b : blocks)
+    if (!b.fixed && isM(b.ref.owner)) b.column = dim_m, dim_m += b.tangent;
+  dim = dim_m;
+  for (auto& b : blocks)
+    if (!b.fixed && !isM(b.ref.owner)) b.column = dim, dim += b.tangent;
+  const int dim_b = dim - dim_m;
+  out.marginalized_dim = dim_m;
+  if (dim_b == 0) return std::nullopt;  // nothing stays that kf's factors inform
+
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(dim, dim);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(dim);
+  for (const auto& t : terms) {
+    for (std::size_t p = 0; p < t.serial.size(); ++p) {
+      const auto& bp = blocks[std::find(serials.begin(), serials.end(), t.serial[p]) - serials.begin()];
+      if (bp.column < 0) continue;
+      g.segment(bp.column, bp.tangent) += t.J[p].transpose() * t.r;
+      for (std::size_t q = 0; q < t.serial.size(); ++q) {
+        const auto& bq = blocks[std::find(serials.begin(), serials.end(), t.serial[q]) - serials.begin()];
+        if (bq.column < 0) continue;
+        H.block(bp.column, bq.column, bp.tangent, bq.tangent) += t.J[p].transpose() * t.J[q];
+      }
+    }
+  }
+  // Schur complement onto b, with the pseudo-inverse of H_mm (a direction of m no factor informs).
+  Eigen::MatrixXd Hs = H.bottomRightCorner(dim_b, dim_b);
+  Eigen::VectorXd gs = g.tail(dim_b);
+  if (dim_m > 0) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> em(H.topLeftCorner(dim_m, dim_m));
+    const Eigen::VectorXd lm = em.eigenvalues();
+    const double tol_m = rank_threshold * std::max(1.0, lm.cwiseAbs().maxCoeff());
+    const Eigen::VectorXd inv = lm.unaryExpr([&](double l) { return l > tol_m ? 1.0 / l : 0.0; });
+    const Eigen::MatrixXd Hmm_pinv = em.eigenvectors() * inv.asDiagonal() * em.eigenvectors().transpose();
+    const Eigen::MatrixXd Hbm = H.bottomLeftCorner(dim_b, dim_m);
+    Hs -= Hbm * Hmm_pinv * Hbm.transpose();
+    gs -= Hbm * Hmm_pinv * g.head(dim_m);
+  }
+  Hs = 0.5 * (Hs + Hs.transpose());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Hs);
+  const Eigen::VectorXd l = es.eigenvalues();
+  const double tol = rank_threshold * std::max(1.0, l.cwiseAbs().maxCoeff());
+  std::vector<int> kept;
+  for (int i = 0; i < l.size(); ++i)
+    if (l[i] > tol) kept.push_back(i);
+  if (kept.empty()) return std::nullopt;
+  const int rank = static_cast<int>(kept.size());
+  out.prior.J.resize(rank, dim_b);
+  out.prior.r_bar.resize(rank);
+  for (int i = 0; i < rank; ++i) {
+    const double s = std::sqrt(l[kept[i]]);
+    const Eigen::VectorXd u = es.eigenvectors().col(kept[i]);
+    out.prior.J.row(i) = s * u.transpose();
+    out.prior.r_bar[i] = u.dot(gs) / s;
+  }
+  // The blanket's blocks in column order.
+  std::vector<const detail::BlockInfo*> b_blocks;
+  for (const auto& b : blocks)
+    if (b.column >= dim_m) b_blocks.push_back(&b);
+  std::sort(b_blocks.begin(), b_blocks.end(), [](const auto* a, const auto* c) { return a->column < c->column; });
+  for (const auto* b : b_blocks) {
+    out.prior.blocks.push_back({b->tangent, b->ambient, b->value, b->minus});
+    out.blanket.push_back(b->ref);
+  }
+  if (!out.prior.J.allFinite() || !out.prior.r_bar.allFinite()) return std::nullopt;
+  return out;
+}
+
+}  // namespace wolfpack
