@@ -33,11 +33,11 @@ TEST_CASE("imu_gnss: the simulated default flight tracks the truth and the biase
                  << " gyro " << gyroError(r).transpose());
   CHECK(r.failed_solves == 0);
   CHECK(r.keyframes == 301);              // a keyframe per fix (5 Hz, 60 s) and the first
-  CHECK(r.online.rmse() < 0.25);          // measured 0.166 m
-  CHECK(r.at_exit.rmse() < 0.13);         // measured 0.089 m (fix σ 0.2 m)
-  CHECK(r.at_exit_yaw_deg.rmse() < 2.0);  // measured 1.01°
-  CHECK(accError(r).norm() < 0.05);       // measured 0.015 m/s²
-  CHECK(gyroError(r).norm() < 0.005);     // measured 0.0022 rad/s
+  CHECK(r.online.rmse() < 0.25);          // measured 0.164 m
+  CHECK(r.at_exit.rmse() < 0.13);         // measured 0.061 m (fix σ 0.2 m; 0.089 m fixing the oldest)
+  CHECK(r.at_exit_yaw_deg.rmse() < 2.0);  // measured 0.78°
+  CHECK(accError(r).norm() < 0.05);       // measured 0.030 m/s² (x; 0.015 fixing the oldest)
+  CHECK(gyroError(r).norm() < 0.005);     // measured 0.0004 rad/s
 }
 
 TEST_CASE("imu_gnss: fixes written to CSV replay the run exactly", "[example][imu_gnss]") {
@@ -79,12 +79,12 @@ TEST_CASE("imu_gnss: EuRoC V1_01, clean and with 5 % outliers", "[example][imu_g
                  << accError(clean).transpose() << " gyro " << gyroError(clean).transpose());
   CHECK(clean.failed_solves == 0);
   CHECK(clean.fixes == 724);
-  CHECK(clean.online.rmse() < 0.25);       // measured 0.184 m (GTSAM iSAM2, such inputs: ~0.16 m)
-  CHECK(clean.at_exit.rmse() < 0.18);      // measured 0.127 m (iSAM2 smoothed: ~0.08 m)
-  CHECK(clean.at_exit.max < 0.35);         // measured 0.248 m
-  CHECK(accError(clean).norm() < 0.15);    // measured 0.072 m/s² (z is the weak axis)
-  CHECK(gyroError(clean).norm() < 0.03);   // measured 0.015 rad/s (x is the weak axis)
-  CHECK(std::abs(gyroError(clean).z()) < 0.01);  // measured 0.005 rad/s
+  CHECK(clean.online.rmse() < 0.25);       // measured 0.160 m (GTSAM iSAM2, such inputs: ~0.16 m)
+  CHECK(clean.at_exit.rmse() < 0.18);      // measured 0.081 m (iSAM2 smoothed: ~0.08 m)
+  CHECK(clean.at_exit.max < 0.35);         // measured 0.175 m
+  CHECK(accError(clean).norm() < 0.15);    // measured 0.065 m/s² (z is the weak axis)
+  CHECK(gyroError(clean).norm() < 0.03);   // measured 0.0007 rad/s (0.015 fixing the oldest)
+  CHECK(std::abs(gyroError(clean).z()) < 0.01);  // measured 0.0007 rad/s
 
   ig::Perturbation outliers_5;
   outliers_5.outlier_fraction = 0.05;
@@ -92,8 +92,8 @@ TEST_CASE("imu_gnss: EuRoC V1_01, clean and with 5 % outliers", "[example][imu_g
   REQUIRE(in.outliers == 36);
   const ig::Report outliers = ig::run(in, defaults());
   INFO("with outliers: online " << outliers.online.rmse() << " at exit " << outliers.at_exit.rmse());
-  CHECK(outliers.at_exit.rmse() < 1.5 * clean.at_exit.rmse());  // the issue's bound; measured ×1.06
-  CHECK(outliers.online.rmse() < 1.5 * clean.online.rmse());    // measured ×1.13
+  CHECK(outliers.at_exit.rmse() < 1.5 * clean.at_exit.rmse());  // the issue's bound; measured ×1.04
+  CHECK(outliers.online.rmse() < 1.5 * clean.online.rmse());    // measured ×1.14
 }
 
 TEST_CASE("imu_gnss: EuRoC V1_01 through a 20 s outage, with bad data counted", "[example][imu_gnss][data]") {
@@ -110,8 +110,8 @@ TEST_CASE("imu_gnss: EuRoC V1_01 through a 20 s outage, with bad data counted", 
   CHECK(r.failed_solves == 0);
   CHECK(r.fixes == 624);                  // 100 fixes fall in the outage
   CHECK(r.outage.n == 40);                // the IMU's keyframes every 0.5 s carry the estimate through it
-  CHECK(r.outage.max < 3.0);              // measured 1.18 m: IMU alone for 20 s, smoothed once fixes return
-  CHECK(r.after_outage.rmse() < 0.25);    // measured 0.183 m: recovered
+  CHECK(r.outage.max < 3.0);              // measured 0.59 m: IMU alone for 20 s, smoothed once fixes return
+  CHECK(r.after_outage.rmse() < 0.25);    // measured 0.106 m: recovered
   // Every bad datum is refused with its status and counted (run()'s schedule: 14 IMU NaN + 14
   // stale, 12 repeated + 12 NaN fixes); the four 0.1 s IMU gaps are integrated.
   using S = motion::Status;
