@@ -19,9 +19,11 @@
 //   --out DIR               write trajectory.tum (keyframes as they left the window), truth.tum,
 //                           window.dot (the final window's factor graph) and tree.txt
 //   --quiet                 no progress line (there is none when stderr is not a terminal)
+//   --nees                  after each solve, the newest keyframe's pose NEES against its covariance
 #include "imu_gnss.hpp"
 #include "rover.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -43,6 +45,7 @@ struct Cli {
   ig::FixSynthesis synth;
   ig::Perturbation perturb;
   bool quiet = false;
+  bool nees = false;
 };
 
 [[noreturn]] void usage(const std::string& why) {
@@ -92,6 +95,7 @@ Cli parse(int argc, char** argv) {
       c.perturb.outage_seconds = parseNumber(v.substr(comma + 1), a);
     } else if (a == "--bad-data") c.perturb.bad_data = true;
     else if (a == "--quiet") c.quiet = true;
+    else if (a == "--nees") c.nees = true;
     else usage("unknown option \"" + a + "\"");
   }
   if (!c.init.empty() && c.init != "truth" && c.init != "json") usage("--init wants truth or json, got \"" + c.init + "\"");
@@ -142,6 +146,17 @@ void summary(const ig::Inputs& in, const ig::Report& r, const Cli& cli) {
     const ig::Quantiles q = ig::quantiles(r.fix_residuals_m);
     std::printf("  final window fix residuals: median %.3f m, max %.3f m (%zu fixes)\n", q.median, q.max, q.n);
   }
+  if (!r.nees.empty()) {
+    // NEES of a consistent estimator: χ²(6) per keyframe (95 % of them in [1.237, 14.449]), its mean
+    // over n keyframes within 6 ± 1.96·√(12/n) (independent draws; neighbouring keyframes are not).
+    const double n = static_cast<double>(r.nees.size());
+    double mean = 0, inside = 0;
+    for (double v : r.nees) mean += v / n, inside += (v >= 1.237 && v <= 14.449) / n;
+    const double half = 1.96 * std::sqrt(12.0 / n);
+    std::printf("  newest keyframe's pose NEES (6 dof): mean %.2f over %zu solves (band of the mean [%.2f, %.2f]); "
+                "%.0f %% inside the per-keyframe 95 %% interval [1.24, 14.45]\n",
+                mean, r.nees.size(), 6 - half, 6 + half, 100 * inside);
+  }
   std::printf("  solve per keyframe: median %.2f ms, p99 %.2f ms, max %.2f ms\n", r.solve_ms.median, r.solve_ms.p99, r.solve_ms.max);
   std::printf("  IMU process()+state(t): median %.2f us, p99 %.2f us, max %.1f us\n", r.imu_latency_us.median,
               r.imu_latency_us.p99, r.imu_latency_us.max);
@@ -173,6 +188,7 @@ int main(int argc, char** argv) try {
   ig::RunOptions opt;
   opt.init_from_truth = cli.init.empty() ? !in.truth.empty() : cli.init == "truth";
   opt.perturbation = cli.perturb;
+  opt.nees = cli.nees;
   const bool show_progress = !cli.quiet && isatty(fileno(stderr));  // a log (CI) gets no \r lines
   if (show_progress)
     opt.progress = [](double f) { std::fprintf(stderr, "\r  %3.0f %%", 100 * f); };

@@ -189,6 +189,7 @@ struct Report {
   std::map<std::int64_t, KeyframeEstimate> trajectory;  // every keyframe, as it left the window (or now)
   std::vector<double> fix_residuals_m;              // |z − (p + R l)| of the final window's fixes
   std::string profile;                              // the Profiler's table (problem/profiler.hpp)
+  std::vector<double> nees;                         // RunOptions::nees: per solve, δᵀ Σ⁻¹ δ of (p, R), 6 dof
 };
 
 struct RunOptions {
@@ -196,6 +197,7 @@ struct RunOptions {
   Perturbation perturbation{};   // bad_data is applied here; outliers/outage by perturb()
   std::function<void(double fraction)> progress;  // called every 1 % of the IMU samples
   std::function<void(const Estimator&)> at_end;   // the final window, before the estimator goes
+  bool nees = false;  // after each solve, the newest keyframe's pose NEES against its covariance (truth needed)
 };
 
 /// The parameters with the first frame's values from the truth at t (its sigmas are the parameters').

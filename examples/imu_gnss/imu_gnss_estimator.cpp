@@ -219,6 +219,18 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
       const KeyframeEstimate e = detail::readFrame(est, est.tree().lastFrame());
       r.online.add((e.p - x.p).norm());
       r.online_yaw_deg.add(detail::yawErrorDeg(e.q, x.q));
+      if (opt.nees) {
+        // δ = truth ⊖ estimate in the blocks' tangents (p: vector, R: right, R = R̂ Exp(δθ)).
+        const tree::NodeRef kf = Estimator::TreeT::ref(est.tree().lastFrame());
+        using Keys = Estimator::Composition::FrameKeys;
+        const std::vector<tree::BlockRef> pose{{kf, meta::IndexOf<key::P, Keys>}, {kf, meta::IndexOf<key::O, Keys>}};
+        Eigen::MatrixXd P;
+        if (est.backend().covariance(est.tree(), pose, P) && P.rows() == 6) {
+          Vector6d d;
+          d << x.p - e.p, lie::SO3d(e.q).inverse().compose(lie::SO3d(x.q)).log();
+          r.nees.push_back(d.dot(P.ldlt().solve(d)));
+        }
+      }
     }
   };
   auto count = [](std::map<motion::Status, std::size_t>& m, motion::Status s) {

@@ -40,6 +40,26 @@ TEST_CASE("imu_gnss: the simulated default flight tracks the truth and the biase
   CHECK(gyroError(r).norm() < 0.005);     // measured 0.0004 rad/s
 }
 
+// Issue 11: is the reported covariance honest? The newest keyframe's pose error against its own
+// covariance (NEES, 6 dof) is χ²(6) for a consistent estimator: 95 % of keyframes inside
+// [1.24, 14.45], mean 6. Measured (seeds 42, 7, 123): mean 5.71, 6.30, 6.44, inside 96, 95, 97 %;
+// with "oldest": "fix" 11.5 and 68 % (overconfident: the information before the window is dropped
+// while its anchor is fixed). Consecutive keyframes are correlated, so the mean's band is wider
+// than the independent 6 ± 0.39; the bounds below are the per-keyframe interval's.
+TEST_CASE("imu_gnss: the marginalizing window's covariance is consistent (NEES)", "[example][imu_gnss]") {
+  ig::RunOptions opt;
+  opt.nees = true;
+  const ig::Report r = ig::run(ig::simulatedFlight(), defaults(), opt);
+  REQUIRE(r.nees.size() == 300);
+  double mean = 0, inside = 0;
+  for (double v : r.nees) mean += v / 300.0, inside += (v >= 1.237 && v <= 14.449) / 300.0;
+  INFO("NEES mean " << mean << ", inside the 95 % interval " << inside);
+  CHECK(inside >= 0.90);  // not overconfident
+  CHECK(inside <= 0.99);  // nor inflated
+  CHECK(mean > 5.0);
+  CHECK(mean < 7.2);
+}
+
 TEST_CASE("imu_gnss: fixes written to CSV replay the run exactly", "[example][imu_gnss]") {
   ig::Inputs in = ig::simulatedFlight(20.0);
   const ig::Report first = ig::run(in, defaults());
