@@ -8,7 +8,9 @@
 // in pools (stable addresses, stable handles). Every link is kept both ways: frame ↔ captures,
 // capture ↔ features, feature ↔ factors, and factor → the node of each of its places with that
 // node's "constrained by" back-link. addFactor<S>() resolves each place of F (FrameBlock,
-// CaptureBlock, SensorBlock, LandmarkBlock; factor/factor.hpp) to its block once, activating it.
+// CaptureBlock, SensorBlock, LandmarkBlock; factor/factor.hpp) to its block once, activating it;
+// addMarginalPrior() places a factor whose blocks are known only at run time (the marginalization
+// prior, factor/marginal_prior.hpp) on given blocks, with the same links and use counts, no feature.
 // A block is active while some factor uses it; only active blocks appear in the change log
 // (`events()`), which a back-end drains to mirror the tree incrementally. The log holds only what a
 // mirror has not seen: an add still in it cancels with its removal, and a block change already in it
