@@ -1,16 +1,10 @@
 // expect: wolfpack::LoopCloser<Name, Policy>: Policy must provide `using Datum
 // expect: nothing else
+#include "problem/compile_fail/loop_data.hpp"
 #include <wolfpack/problem/processors/loop_closer.hpp>
 #include <Eigen/Core>
 #include <optional>
 using namespace wolfpack;
-struct Place {
-  Eigen::Vector4d descriptor;
-};
-struct Match {
-  Eigen::Vector3d z;
-  Eigen::Matrix3d cov;
-};
 // A policy without `similarity(const Datum&, const Datum&)`.
 struct BrokenPolicy {
   using Datum = Place;

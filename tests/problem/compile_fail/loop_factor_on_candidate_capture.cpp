@@ -1,5 +1,6 @@
 // expect: Policy::Factor has a CaptureBlock<Key, 0> place, a block of the capture at the candidate keyframe
 // expect: nothing else
+#include "problem/compile_fail/loop_data.hpp"
 #include <wolfpack/factor/factor.hpp>
 #include <wolfpack/problem/processors/loop_closer.hpp>
 #include <wolfpack/state/space.hpp>
@@ -7,13 +8,6 @@
 #include <Eigen/Core>
 #include <optional>
 using namespace wolfpack;
-struct Place {
-  Eigen::Vector4d descriptor;
-};
-struct Match {
-  Eigen::Vector3d z;
-  Eigen::Matrix3d cov;
-};
 // A loop factor on a dynamic parameter of the candidate keyframe's capture, which the loop closer
 // does not own (issue 11: such a factor was silently never made).
 struct LoopWithOffset
