@@ -58,8 +58,8 @@ struct MarginalPrior {
       Eigen::VectorXd tau(b.tangent);
       Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> J_minus(b.tangent, b.tangent);
       b.minus(x[k], b.x_bar.data(), tau.data(), J_tau ? J_minus.data() : nullptr);
-      res += J.middleCols(col, b.tangent) * tau;
-      if (J_tau) J_tau[k] = J.middleCols(col, b.tangent) * J_minus;
+      res += J.middleCols(col, b.tangent).lazyProduct(tau);  // lazyProduct: no GEMM/GEMV kernels to compile
+      if (J_tau) J_tau[k] = J.middleCols(col, b.tangent).lazyProduct(J_minus);
       col += b.tangent;
     }
     return res.allFinite();

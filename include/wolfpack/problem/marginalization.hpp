@@ -8,8 +8,9 @@
 // kf and its captures as m and every other non-fixed block those factors touch as b (the blanket:
 // the next keyframe, calibrations, static sensor parameters, landmarks), it forms
 //   H = Σ Jᵀ J,  g = Σ Jᵀ r,   H* = H_bb − H_bm H_mm⁺ H_mb,   g* = g_b − H_bm H_mm⁺ g_m
-// and factors H* = U Λ Uᵀ, keeping the eigenvalues above a relative threshold (directions the data
-// do not observe carry no information and stay out): J̄ = Λ^½ Uᵀ, r̄ = Λ^-½ Uᵀ g*. The result is a
+// and factors H* = Pᵀ L Lᵀ P (Cholesky with pivoting), stopping at the first pivot below a relative
+// threshold (directions the data do not observe carry no information and stay out): J̄ = Lᵀ P,
+// L₁ r̄ = (P g*)₁. The result is a
 // MarginalPrior r(x_b) = r̄ + J̄ (x_b ⊖ x̄_b) (factor/marginal_prior.hpp) with the blanket's BlockRefs.
 // Tree managers add it (Tree::addMarginalPrior) before they remove kf, so the blanket's blocks stay
 // active throughout.
@@ -23,14 +24,13 @@
 // refuses, a non-finite value) yields no prior (std::nullopt), and the caller falls back to removal.
 #pragma once
 
+#include <wolfpack/factor/factor.hpp>
 #include <wolfpack/factor/marginal_prior.hpp>
 #include <wolfpack/lie/map.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/tree/nodes.hpp>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cmath>
@@ -112,6 +112,65 @@ bool linearizeFactor(const Node& n, LinearTerm& out) {
   return true;
 }
 
+// Pivoted Cholesky of a positive semi-definite A: A(perm, perm) = L Lᵀ with L n × rank, stopping at
+// the first pivot below tol (the rank). Loops on MatrixXd rather than Eigen's LDLT/eigen solvers:
+// the same factor for these small dense matrices, and a fraction of their compile time (Eigen's
+// LDLT<MatrixXd> alone cost 4 s of front end per TU that has a sliding window).
+struct PivotedCholesky {
+  Eigen::MatrixXd L;
+  std::vector<int> perm;
+  int rank = 0;
+};
+inline PivotedCholesky pivotedCholesky(Eigen::MatrixXd A, double relative_tol) {
+  const int n = static_cast<int>(A.rows());
+  PivotedCholesky c;
+  c.L = Eigen::MatrixXd::Zero(n, n);
+  c.perm.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) c.perm[static_cast<std::size_t>(i)] = i;
+  double max_diag = 0;
+  for (int i = 0; i < n; ++i) max_diag = std::max(max_diag, A(i, i));
+  const double tol = relative_tol * std::max(1.0, max_diag);
+  for (int k = 0; k < n; ++k) {
+    int p = k;
+    for (int i = k + 1; i < n; ++i)
+      if (A(i, i) > A(p, p)) p = i;
+    if (!(A(p, p) > tol)) break;
+    if (p != k) {
+      A.row(k).swap(A.row(p));
+      A.col(k).swap(A.col(p));
+      c.L.row(k).swap(c.L.row(p));
+      std::swap(c.perm[static_cast<std::size_t>(k)], c.perm[static_cast<std::size_t>(p)]);
+    }
+    const double d = std::sqrt(A(k, k));
+    c.L(k, k) = d;
+    for (int i = k + 1; i < n; ++i) c.L(i, k) = A(i, k) / d;
+    for (int j = k + 1; j < n; ++j)
+      for (int i = j; i < n; ++i) {
+        A(i, j) -= c.L(i, k) * c.L(j, k);
+        A(j, i) = A(i, j);
+      }
+    c.rank = k + 1;
+  }
+  return c;
+}
+// X = A⁻¹ B for a full-rank factor of A.
+inline Eigen::MatrixXd choleskySolve(const PivotedCholesky& c, const Eigen::MatrixXd& B) {
+  const int n = static_cast<int>(c.L.rows());
+  Eigen::MatrixXd Y(n, B.cols());
+  for (int i = 0; i < n; ++i) Y.row(i) = B.row(c.perm[static_cast<std::size_t>(i)]);  // P B
+  for (int i = 0; i < n; ++i) {                                                      // L Z = P B
+    for (int k = 0; k < i; ++k) Y.row(i) -= c.L(i, k) * Y.row(k);
+    Y.row(i) /= c.L(i, i);
+  }
+  for (int i = n - 1; i >= 0; --i) {                                                 // Lᵀ W = Z
+    for (int k = i + 1; k < n; ++k) Y.row(i) -= c.L(k, i) * Y.row(k);
+    Y.row(i) /= c.L(i, i);
+  }
+  Eigen::MatrixXd X(n, B.cols());
+  for (int i = 0; i < n; ++i) X.row(c.perm[static_cast<std::size_t>(i)]) = Y.row(i);  // Pᵀ W
+  return X;
+}
+
 struct BlockInfo {
   tree::BlockRef ref;
   int tangent = 0, ambient = 0;
@@ -183,9 +242,9 @@ std::optional<Marginalized> marginalizeFrame(TreeT& tree, tree::Handle<typename 
           using G = typename std::remove_reference_t<decltype(block)>::Group;
           const std::uint64_t serial = n.blocks.serial[k.value];
           if (serial == 0 || block.fixed() || !block.hasPrior()) return;
-          Eigen::Matrix<double, G::kTangentDim, G::kTangentDim> L = block.prior()->covariance.llt().matrixL();
-          const Eigen::Matrix<double, G::kTangentDim, G::kTangentDim> W =
-              L.template triangularView<Eigen::Lower>().solve(Eigen::Matrix<double, G::kTangentDim, G::kTangentDim>::Identity());
+          const auto W_opt = sqrtInformation(block.prior()->covariance);  // setPrior checked it
+          if (!W_opt) return;
+          const auto& W = *W_opt;
           typename G::Jacobian J_minus;
           const typename G::Tangent e = G(block.value()).minus(block.prior()->mean, &J_minus);
           detail::LinearTerm t;
@@ -200,7 +259,8 @@ std::optional<Marginalized> marginalizeFrame(TreeT& tree, tree::Handle<typename 
     });
   }
 
-  // Columns: m first, then b; fixed blocks are constants (no column).
+  // Columns: m first, then b; fixed blocks are constants (no column). The products below are
+  // lazyProduct: these matrices are small, and Eigen's blocked GEMM costs compile time per TU.
   int dim_m = 0, dim = 0;
   for (auto& b : blocks)
     if (!b.fixed && isM(b.ref.owner)) b.column = dim_m, dim_m += b.tangent;
@@ -217,43 +277,40 @@ std::optional<Marginalized> marginalizeFrame(TreeT& tree, tree::Handle<typename 
     for (std::size_t p = 0; p < t.serial.size(); ++p) {
       const auto& bp = blocks[std::find(serials.begin(), serials.end(), t.serial[p]) - serials.begin()];
       if (bp.column < 0) continue;
-      g.segment(bp.column, bp.tangent) += t.J[p].transpose() * t.r;
+      g.segment(bp.column, bp.tangent) += t.J[p].transpose().lazyProduct(t.r);
       for (std::size_t q = 0; q < t.serial.size(); ++q) {
         const auto& bq = blocks[std::find(serials.begin(), serials.end(), t.serial[q]) - serials.begin()];
         if (bq.column < 0) continue;
-        H.block(bp.column, bq.column, bp.tangent, bq.tangent) += t.J[p].transpose() * t.J[q];
+        H.block(bp.column, bq.column, bp.tangent, bq.tangent) += t.J[p].transpose().lazyProduct(t.J[q]);
       }
     }
   }
-  // Schur complement onto b, with the pseudo-inverse of H_mm (a direction of m no factor informs).
+  // Schur complement onto b (H_mm must be determined: every direction of m informed).
   Eigen::MatrixXd Hs = H.bottomRightCorner(dim_b, dim_b);
   Eigen::VectorXd gs = g.tail(dim_b);
   if (dim_m > 0) {
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> em(H.topLeftCorner(dim_m, dim_m));
-    const Eigen::VectorXd lm = em.eigenvalues();
-    const double tol_m = rank_threshold * std::max(1.0, lm.cwiseAbs().maxCoeff());
-    const Eigen::VectorXd inv = lm.unaryExpr([&](double l) { return l > tol_m ? 1.0 / l : 0.0; });
-    const Eigen::MatrixXd Hmm_pinv = em.eigenvectors() * inv.asDiagonal() * em.eigenvectors().transpose();
-    const Eigen::MatrixXd Hbm = H.bottomLeftCorner(dim_b, dim_m);
-    Hs -= Hbm * Hmm_pinv * Hbm.transpose();
-    gs -= Hbm * Hmm_pinv * g.head(dim_m);
+    const detail::PivotedCholesky mm = detail::pivotedCholesky(H.topLeftCorner(dim_m, dim_m), rank_threshold);
+    if (mm.rank < dim_m) return std::nullopt;
+    Eigen::MatrixXd Hm_rhs(dim_m, dim_b + 1);
+    Hm_rhs << H.topRightCorner(dim_m, dim_b), g.head(dim_m);
+    const Eigen::MatrixXd X = detail::choleskySolve(mm, Hm_rhs);  // H_mm⁻¹ [H_mb g_m]
+    Hs -= H.topRightCorner(dim_m, dim_b).transpose().lazyProduct(X.leftCols(dim_b));
+    gs -= H.topRightCorner(dim_m, dim_b).transpose().lazyProduct(X.col(dim_b));
   }
   Hs = 0.5 * (Hs + Hs.transpose());
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Hs);
-  const Eigen::VectorXd l = es.eigenvalues();
-  const double tol = rank_threshold * std::max(1.0, l.cwiseAbs().maxCoeff());
-  std::vector<int> kept;
-  for (int i = 0; i < l.size(); ++i)
-    if (l[i] > tol) kept.push_back(i);
-  if (kept.empty()) return std::nullopt;
-  const int rank = static_cast<int>(kept.size());
-  out.prior.J.resize(rank, dim_b);
+  // H*(perm, perm) = L Lᵀ (L: dim_b × rank): J̄ = Lᵀ P, and r̄ from L₁ r̄ = (P g*)₁, L₁ the first
+  // rank rows (J̄ᵀ r̄ = g* on the observed directions); unobserved directions carry no row.
+  const detail::PivotedCholesky bb = detail::pivotedCholesky(Hs, rank_threshold);
+  const int rank = bb.rank;
+  if (rank == 0) return std::nullopt;
+  out.prior.J = Eigen::MatrixXd::Zero(rank, dim_b);
+  for (int i = 0; i < dim_b; ++i)
+    for (int k = 0; k < rank; ++k) out.prior.J(k, bb.perm[static_cast<std::size_t>(i)]) = bb.L(i, k);
   out.prior.r_bar.resize(rank);
   for (int i = 0; i < rank; ++i) {
-    const double s = std::sqrt(l[kept[i]]);
-    const Eigen::VectorXd u = es.eigenvectors().col(kept[i]);
-    out.prior.J.row(i) = s * u.transpose();
-    out.prior.r_bar[i] = u.dot(gs) / s;
+    double v = gs[bb.perm[static_cast<std::size_t>(i)]];
+    for (int k = 0; k < i; ++k) v -= bb.L(i, k) * out.prior.r_bar[k];
+    out.prior.r_bar[i] = v / bb.L(i, i);
   }
   // The blanket's blocks in column order.
   std::vector<const detail::BlockInfo*> b_blocks;

@@ -47,7 +47,7 @@ class MarginalPriorCost final : public ::ceres::CostFunction {
       const auto& b = prior_.blocks[k];
       RowMajor M(b.tangent, b.ambient);
       minus_jacobians_[k](parameters[k], M.data());
-      Eigen::Map<RowMajor>(jacobians[k], prior_.residualSize(), b.ambient) = J_tau[k] * M;
+      Eigen::Map<RowMajor>(jacobians[k], prior_.residualSize(), b.ambient) = J_tau[k].lazyProduct(M);
     }
     return true;
   }
