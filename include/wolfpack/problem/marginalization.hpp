@@ -178,7 +178,79 @@ struct BlockInfo {
   Eigen::VectorXd value;
   MarginalPrior::MinusFn minus = nullptr;
   int column = -1;  // in H
+  bool marginalized = false;  // owned by the keyframe or one of its captures
 };
+
+// The Markov blanket's prior from the linearized terms (the top of this file): not a template, so a
+// TU with several windowed Problems compiles the dense part once.
+inline std::optional<Marginalized> schurToPrior(std::vector<BlockInfo>& blocks, const std::vector<std::uint64_t>& serials,
+                                               const std::vector<LinearTerm>& terms, double rank_threshold,
+                                               Marginalized out) {
+  // Columns: m first, then b; fixed blocks are constants (no column). The products below are
+  // lazyProduct: these matrices are small, and Eigen's blocked GEMM costs compile time per TU.
+  int dim_m = 0, dim = 0;
+  for (auto& b : blocks)
+    if (!b.fixed && b.marginalized) b.column = dim_m, dim_m += b.tangent;
+  dim = dim_m;
+  for (auto& b : blocks)
+    if (!b.fixed && !b.marginalized) b.column = dim, dim += b.tangent;
+  const int dim_b = dim - dim_m;
+  out.marginalized_dim = dim_m;
+  if (dim_b == 0) return std::nullopt;  // nothing stays that kf's factors inform
+
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(dim, dim);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(dim);
+  for (const auto& t : terms) {
+    for (std::size_t p = 0; p < t.serial.size(); ++p) {
+      const auto& bp = blocks[std::find(serials.begin(), serials.end(), t.serial[p]) - serials.begin()];
+      if (bp.column < 0) continue;
+      g.segment(bp.column, bp.tangent) += t.J[p].transpose().lazyProduct(t.r);
+      for (std::size_t q = 0; q < t.serial.size(); ++q) {
+        const auto& bq = blocks[std::find(serials.begin(), serials.end(), t.serial[q]) - serials.begin()];
+        if (bq.column < 0) continue;
+        H.block(bp.column, bq.column, bp.tangent, bq.tangent) += t.J[p].transpose().lazyProduct(t.J[q]);
+      }
+    }
+  }
+  // Schur complement onto b (H_mm must be determined: every direction of m informed).
+  Eigen::MatrixXd Hs = H.bottomRightCorner(dim_b, dim_b);
+  Eigen::VectorXd gs = g.tail(dim_b);
+  if (dim_m > 0) {
+    const detail::PivotedCholesky mm = detail::pivotedCholesky(H.topLeftCorner(dim_m, dim_m), rank_threshold);
+    if (mm.rank < dim_m) return std::nullopt;
+    Eigen::MatrixXd Hm_rhs(dim_m, dim_b + 1);
+    Hm_rhs << H.topRightCorner(dim_m, dim_b), g.head(dim_m);
+    const Eigen::MatrixXd X = detail::choleskySolve(mm, Hm_rhs);  // H_mm⁻¹ [H_mb g_m]
+    Hs -= H.topRightCorner(dim_m, dim_b).transpose().lazyProduct(X.leftCols(dim_b));
+    gs -= H.topRightCorner(dim_m, dim_b).transpose().lazyProduct(X.col(dim_b));
+  }
+  Hs = 0.5 * (Hs + Hs.transpose());
+  // H*(perm, perm) = L Lᵀ (L: dim_b × rank): J̄ = Lᵀ P, and r̄ from L₁ r̄ = (P g*)₁, L₁ the first
+  // rank rows (J̄ᵀ r̄ = g* on the observed directions); unobserved directions carry no row.
+  const detail::PivotedCholesky bb = detail::pivotedCholesky(Hs, rank_threshold);
+  const int rank = bb.rank;
+  if (rank == 0) return std::nullopt;
+  out.prior.J = Eigen::MatrixXd::Zero(rank, dim_b);
+  for (int i = 0; i < dim_b; ++i)
+    for (int k = 0; k < rank; ++k) out.prior.J(k, bb.perm[static_cast<std::size_t>(i)]) = bb.L(i, k);
+  out.prior.r_bar.resize(rank);
+  for (int i = 0; i < rank; ++i) {
+    double v = gs[bb.perm[static_cast<std::size_t>(i)]];
+    for (int k = 0; k < i; ++k) v -= bb.L(i, k) * out.prior.r_bar[k];
+    out.prior.r_bar[i] = v / bb.L(i, i);
+  }
+  // The blanket's blocks in column order.
+  std::vector<const detail::BlockInfo*> b_blocks;
+  for (const auto& b : blocks)
+    if (b.column >= dim_m) b_blocks.push_back(&b);
+  std::sort(b_blocks.begin(), b_blocks.end(), [](const auto* a, const auto* c) { return a->column < c->column; });
+  for (const auto* b : b_blocks) {
+    out.prior.blocks.push_back({b->tangent, b->ambient, b->value, b->minus});
+    out.blanket.push_back(b->ref);
+  }
+  if (!out.prior.J.allFinite() || !out.prior.r_bar.allFinite()) return std::nullopt;
+  return out;
+}
 
 }  // namespace detail
 
@@ -259,70 +331,8 @@ std::optional<Marginalized> marginalizeFrame(TreeT& tree, tree::Handle<typename 
     });
   }
 
-  // Columns: m first, then b; fixed blocks are constants (no column). The products below are
-  // lazyProduct: these matrices are small, and Eigen's blocked GEMM costs compile time per TU.
-  int dim_m = 0, dim = 0;
-  for (auto& b : blocks)
-    if (!b.fixed && isM(b.ref.owner)) b.column = dim_m, dim_m += b.tangent;
-  dim = dim_m;
-  for (auto& b : blocks)
-    if (!b.fixed && !isM(b.ref.owner)) b.column = dim, dim += b.tangent;
-  const int dim_b = dim - dim_m;
-  out.marginalized_dim = dim_m;
-  if (dim_b == 0) return std::nullopt;  // nothing stays that kf's factors inform
-
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(dim, dim);
-  Eigen::VectorXd g = Eigen::VectorXd::Zero(dim);
-  for (const auto& t : terms) {
-    for (std::size_t p = 0; p < t.serial.size(); ++p) {
-      const auto& bp = blocks[std::find(serials.begin(), serials.end(), t.serial[p]) - serials.begin()];
-      if (bp.column < 0) continue;
-      g.segment(bp.column, bp.tangent) += t.J[p].transpose().lazyProduct(t.r);
-      for (std::size_t q = 0; q < t.serial.size(); ++q) {
-        const auto& bq = blocks[std::find(serials.begin(), serials.end(), t.serial[q]) - serials.begin()];
-        if (bq.column < 0) continue;
-        H.block(bp.column, bq.column, bp.tangent, bq.tangent) += t.J[p].transpose().lazyProduct(t.J[q]);
-      }
-    }
-  }
-  // Schur complement onto b (H_mm must be determined: every direction of m informed).
-  Eigen::MatrixXd Hs = H.bottomRightCorner(dim_b, dim_b);
-  Eigen::VectorXd gs = g.tail(dim_b);
-  if (dim_m > 0) {
-    const detail::PivotedCholesky mm = detail::pivotedCholesky(H.topLeftCorner(dim_m, dim_m), rank_threshold);
-    if (mm.rank < dim_m) return std::nullopt;
-    Eigen::MatrixXd Hm_rhs(dim_m, dim_b + 1);
-    Hm_rhs << H.topRightCorner(dim_m, dim_b), g.head(dim_m);
-    const Eigen::MatrixXd X = detail::choleskySolve(mm, Hm_rhs);  // H_mm⁻¹ [H_mb g_m]
-    Hs -= H.topRightCorner(dim_m, dim_b).transpose().lazyProduct(X.leftCols(dim_b));
-    gs -= H.topRightCorner(dim_m, dim_b).transpose().lazyProduct(X.col(dim_b));
-  }
-  Hs = 0.5 * (Hs + Hs.transpose());
-  // H*(perm, perm) = L Lᵀ (L: dim_b × rank): J̄ = Lᵀ P, and r̄ from L₁ r̄ = (P g*)₁, L₁ the first
-  // rank rows (J̄ᵀ r̄ = g* on the observed directions); unobserved directions carry no row.
-  const detail::PivotedCholesky bb = detail::pivotedCholesky(Hs, rank_threshold);
-  const int rank = bb.rank;
-  if (rank == 0) return std::nullopt;
-  out.prior.J = Eigen::MatrixXd::Zero(rank, dim_b);
-  for (int i = 0; i < dim_b; ++i)
-    for (int k = 0; k < rank; ++k) out.prior.J(k, bb.perm[static_cast<std::size_t>(i)]) = bb.L(i, k);
-  out.prior.r_bar.resize(rank);
-  for (int i = 0; i < rank; ++i) {
-    double v = gs[bb.perm[static_cast<std::size_t>(i)]];
-    for (int k = 0; k < i; ++k) v -= bb.L(i, k) * out.prior.r_bar[k];
-    out.prior.r_bar[i] = v / bb.L(i, i);
-  }
-  // The blanket's blocks in column order.
-  std::vector<const detail::BlockInfo*> b_blocks;
-  for (const auto& b : blocks)
-    if (b.column >= dim_m) b_blocks.push_back(&b);
-  std::sort(b_blocks.begin(), b_blocks.end(), [](const auto* a, const auto* c) { return a->column < c->column; });
-  for (const auto* b : b_blocks) {
-    out.prior.blocks.push_back({b->tangent, b->ambient, b->value, b->minus});
-    out.blanket.push_back(b->ref);
-  }
-  if (!out.prior.J.allFinite() || !out.prior.r_bar.allFinite()) return std::nullopt;
-  return out;
+  for (auto& b : blocks) b.marginalized = isM(b.ref.owner);
+  return detail::schurToPrior(blocks, serials, terms, rank_threshold, std::move(out));
 }
 
 }  // namespace wolfpack
