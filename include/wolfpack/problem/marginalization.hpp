@@ -26,6 +26,7 @@
 
 #include <wolfpack/factor/factor.hpp>
 #include <wolfpack/factor/marginal_prior.hpp>
+#include <wolfpack/factor/prior_factor.hpp>
 #include <wolfpack/lie/map.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/tree/nodes.hpp>
@@ -47,8 +48,6 @@ namespace wolfpack {
 struct Marginalized {
   MarginalPrior prior;
   std::vector<tree::BlockRef> blanket;  // the prior's blocks, in its order
-  std::size_t factors = 0;              // factors (and block priors) linearized into it
-  int marginalized_dim = 0;             // tangent size of the blocks removed (m)
 };
 
 namespace detail {
@@ -195,7 +194,6 @@ inline std::optional<Marginalized> schurToPrior(std::vector<BlockInfo>& blocks, 
   for (auto& b : blocks)
     if (!b.fixed && !b.marginalized) b.column = dim, dim += b.tangent;
   const int dim_b = dim - dim_m;
-  out.marginalized_dim = dim_m;
   if (dim_b == 0) return std::nullopt;  // nothing stays that kf's factors inform
 
   Eigen::MatrixXd H = Eigen::MatrixXd::Zero(dim, dim);
@@ -304,7 +302,6 @@ std::optional<Marginalized> marginalizeFrame(TreeT& tree, tree::Handle<typename 
     if (!ok) return std::nullopt;
     for (std::size_t p = 0; p < places.size(); ++p) blockOf(t.serial[p], places[p].first, places[p].second);
     terms.push_back(std::move(t));
-    ++out.factors;
   }
   // The priors of the marginalized blocks themselves: W (x ⊖ mean).
   for (const tree::NodeRef& o : m_owners) {
@@ -313,19 +310,18 @@ std::optional<Marginalized> marginalizeFrame(TreeT& tree, tree::Handle<typename 
         n.blocks.forEach([&](auto k, auto, auto& block) {
           using G = typename std::remove_reference_t<decltype(block)>::Group;
           const std::uint64_t serial = n.blocks.serial[k.value];
-          if (serial == 0 || block.fixed() || !block.hasPrior()) return;
-          const auto W_opt = sqrtInformation(block.prior()->covariance);  // setPrior checked it
-          if (!W_opt) return;
-          const auto& W = *W_opt;
-          typename G::Jacobian J_minus;
-          const typename G::Tangent e = G(block.value()).minus(block.prior()->mean, &J_minus);
+          if (serial == 0 || block.fixed()) return;
+          const auto prior = priorFactorOf(block);  // the back-end's prior residual (prior_factor.hpp)
+          if (!prior) return;
+          typename PriorFactor<G>::Residual r;
+          typename PriorFactor<G>::template Jacobian<G> J;
+          (*prior)(lie::Map<const G>(block.data()), r, &J);
           detail::LinearTerm t;
-          t.r = W * e;
+          t.r = r;
           t.serial = {serial};
-          t.J = {Eigen::MatrixXd(W * J_minus)};
+          t.J = {Eigen::MatrixXd(J)};
           blockOf(serial, o, k.value);
           terms.push_back(std::move(t));
-          ++out.factors;
         });
       }
     });

@@ -35,6 +35,7 @@
 #pragma once
 
 #include <wolfpack/factor/factor.hpp>
+#include <wolfpack/factor/prior_factor.hpp>
 #include <wolfpack/solver/ceres/backend_params.hpp>
 #include <wolfpack/solver/ceres/cost_function.hpp>
 #include <wolfpack/solver/ceres/engine_core.hpp>
@@ -57,21 +58,6 @@
 
 namespace wolfpack {
 namespace ceres_backend {
-
-/// A block's prior as a TangentFactor: r = W (x ⊖ mean), J = W · J_(x⊖mean)_x.
-template <class G>
-struct PriorFactor : FactorTypes<G::kTangentDim, G> {
-  using Base = FactorTypes<G::kTangentDim, G>;
-  G mean;
-  Eigen::Matrix<double, G::kTangentDim, G::kTangentDim> sqrt_info;
-  bool operator()(const lie::Map<const G>& x, typename Base::Residual& r, typename Base::template Jacobian<G>* J) const {
-    typename G::Jacobian J_d_x;
-    const typename G::Tangent d = x.minus(mean, J ? &J_d_x : nullptr);
-    r = sqrt_info * d;
-    if (J) *J = sqrt_info * J_d_x;
-    return true;
-  }
-};
 
 template <class TreeT>
 class Engine {
@@ -149,16 +135,11 @@ class Engine {
   template <class Block>
   static std::unique_ptr<::ceres::CostFunction> priorCost(const Block& b) {
     using G = typename Block::Group;
-    if (!b.hasPrior()) return nullptr;
-    // The one square-root-information helper (factor/factor.hpp), not Σ⁻¹ then its LLT: the same
-    // cost, and no fixed-size LU + LLT per block size. setPrior refused any Σ it would refuse.
-    const auto W = sqrtInformation(b.prior()->covariance);
-    assert(W && "a block's prior covariance passed setPrior's checks");
-    if (!W) return nullptr;
-    PriorFactor<G> f;
-    f.mean = b.prior()->mean;
-    f.sqrt_info = *W;
-    return std::make_unique<CostFunction<PriorFactor<G>, G>>(f);
+    // setPrior refused any Σ that sqrtInformation would refuse (factor/prior_factor.hpp).
+    const auto f = priorFactorOf(b);
+    assert((f || !b.hasPrior()) && "a block's prior covariance passed setPrior's checks");
+    if (!f) return nullptr;
+    return std::make_unique<CostFunction<PriorFactor<G>, G>>(*f);
   }
 
   // The tree's events since the last drain, as solver operations (main thread).

@@ -27,8 +27,7 @@ class MarginalPriorCost final : public ::ceres::CostFunction {
 
   template <class G>
   static void minusJacobianOf(const double* x, double* M) {
-    Eigen::Map<Eigen::Matrix<double, G::kTangentDim, G::kAmbientDim, G::kAmbientDim == 1 ? Eigen::ColMajor : Eigen::RowMajor>>{M} =
-        minusJacobian<G>(x);
+    Eigen::Map<Eigen::Matrix<double, G::kTangentDim, G::kAmbientDim, Eigen::RowMajor>>{M} = minusJacobian<G>(x);
   }
 
   MarginalPriorCost(MarginalPrior prior, std::vector<MinusJacobianFn> minus_jacobians)
