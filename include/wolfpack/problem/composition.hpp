@@ -201,6 +201,10 @@ struct ConcatOf<Get, meta::TypeList<Ts...>> {
   using type = meta::Concat<meta::TypeList<>, Get<Ts>...>;
 };
 
+/// The factor kinds sensor SensorT's processors make.
+template <class SensorT>
+using SensorFactors = typename ConcatOf<FactorsOf, typename SensorT::ProcessorList>::type;
+
 // A factor's block groups are those of its keys in the Problem's Space (a 2D plugin's factor in a
 // 3D Problem is not: it would fail deep inside the tree or the solver).
 template <class Space, class Factor, class Places>

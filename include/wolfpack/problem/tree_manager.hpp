@@ -37,6 +37,7 @@
 #include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
 #include <wolfpack/motion/status.hpp>
+#include <wolfpack/problem/composition.hpp>
 #include <wolfpack/problem/marginalization.hpp>
 #include <wolfpack/tree/tree.hpp>
 
@@ -66,19 +67,34 @@ struct KeepAll {
 enum class OldestPolicy : std::uint8_t { kFix, kPrior, kMarginalize };
 
 namespace detail {
+/// What a window counts (SlidingWindow's and DualRateWindow's public fields).
+struct WindowCounts {
+  std::size_t removed_total = 0;       // keyframes removed
+  std::size_t marginalized_total = 0;  // of them, whose information stayed as a prior
+  std::size_t marginalize_failed = 0;  // could not be marginalized: removed, the new oldest fixed
+};
+
 struct WindowCommon {
-  // Removes the oldest keyframe; with kMarginalize, its information stays as a prior on its blanket
-  // (added before the removal, so the blanket stays active). False when it could not be
-  // marginalized (no evaluable factor, nothing left to inform): it is then removed as with kFix.
+  // Removes oldest keyframes down to `keep`; with kMarginalize, each one's information stays as a
+  // prior on its blanket (added before the removal, so the blanket stays active). Returns what the
+  // new oldest keyframe then needs (anchorOldest): kFix when the last one could not be marginalized
+  // (no evaluable factor, nothing left to inform), else the policy.
   template <class TreeT>
-  static bool removeOldest(TreeT& tree, OldestPolicy policy) {
-    const auto h = tree.firstFrame();
-    bool kept = false;
-    if (policy == OldestPolicy::kMarginalize) {
-      if (auto m = marginalizeFrame(tree, h)) kept = static_cast<bool>(tree.addMarginalPrior(std::move(m->prior), m->blanket));
+  static OldestPolicy removeOldest(TreeT& tree, std::size_t keep, OldestPolicy policy, WindowCounts& counts) {
+    OldestPolicy anchor = policy;
+    while (tree.numFrames() > keep) {
+      const auto h = tree.firstFrame();
+      if (policy == OldestPolicy::kMarginalize) {
+        const auto m = marginalizeFrame(tree, h);
+        const bool kept = m && tree.addMarginalPrior(std::move(m->prior), m->blanket);
+        counts.marginalized_total += kept;
+        counts.marginalize_failed += !kept;
+        anchor = kept ? policy : OldestPolicy::kFix;
+      }
+      tree.remove(TreeT::ref(h));
+      ++counts.removed_total;
     }
-    tree.remove(TreeT::ref(h));
-    return kept;
+    return anchor;
   }
   // Fix, or put a prior at the current value on, every active block of the oldest keyframe; with
   // kMarginalize nothing (the marginal prior holds it) unless the last marginalization failed.
@@ -154,8 +170,8 @@ struct WindowCommon {
         const tree::Loss loss = out->loss;
         const auto feat = tree.addFeature(cap, ab.delta.minus(Model::Delta::identity()), ab.covariance);
         bool made = false;
-        meta::withIndex<TreeT::kNumSensors>(cap.type, [&](auto s) {
-          if constexpr (holdsBlocksOf<typename TreeT::template SensorT<decltype(s)::value>::Policy, F>())
+        meta::withIndex<TreeT::kNumSensors>(cap.type, [&](auto s) {  // the sensor whose processor made `out`
+          if constexpr (meta::Contains<F, detail::SensorFactors<typename TreeT::template SensorT<decltype(s)::value>>>)
             made = static_cast<bool>(tree.template addFactor<decltype(s)::value>(feat, F(mf), links, loss));
         });
         if (!made) {
@@ -171,20 +187,6 @@ struct WindowCommon {
       }
     });
     return joined;
-  }
-
-  // Whether a sensor policy has the keys of F's capture and sensor places (it can own F).
-  template <class SensorPolicy, class F>
-  static constexpr bool holdsBlocksOf() {
-    bool ok = true;
-    meta::forEach<typename F::Blocks>([&](auto place) {
-      using P = typename decltype(place)::type;
-      if constexpr (requires { P::kFrame; typename P::KeyType; } && !detail::kIsFrameBlockAt<P, P::kFrame>)
-        ok = ok && meta::Contains<typename P::KeyType, typename SensorPolicy::DynamicKeys>;
-      else if constexpr (std::is_same_v<P, SensorBlock<typename P::KeyType>>)
-        ok = ok && meta::Contains<typename P::KeyType, typename SensorPolicy::StaticKeys>;
-    });
-    return ok;
   }
 
   // The landmarks that some factor constrains now: the candidates for removeOrphanedLandmarks.
@@ -216,7 +218,7 @@ struct WindowCommon {
 };
 }  // namespace detail
 
-struct SlidingWindow {
+struct SlidingWindow : detail::WindowCounts {
   static constexpr bool kIsTreeManager = true;
   struct Params {
     std::size_t window = 10;                   // keyframes kept (≥ 2)
@@ -230,37 +232,23 @@ struct SlidingWindow {
   template <class TreeT>
   void keyframeAdded(TreeT& tree) {
     const std::size_t keep = params.window < 2 ? 2 : params.window;
-    anchor_ = params.oldest;
+    OldestPolicy anchor = params.oldest;
     if (tree.numFrames() > keep) {
       if (params.remove_orphan_landmarks) detail::WindowCommon::constrainedLandmarks(tree, constrained_);
-      while (tree.numFrames() > keep) {
-        removeOldest(tree);
-        ++removed_total;
-      }
+      anchor = detail::WindowCommon::removeOldest(tree, keep, params.oldest, *this);
       if (params.remove_orphan_landmarks) detail::WindowCommon::removeOrphanedLandmarks(tree, constrained_);
     }
-    detail::WindowCommon::anchorOldest(tree, anchor_, params.prior_sigma);
+    detail::WindowCommon::anchorOldest(tree, anchor, params.prior_sigma);
   }
 
   Params params{};
-  std::size_t removed_total = 0;
-  std::size_t marginalized_total = 0;     // keyframes whose information stayed as a prior
-  std::size_t marginalize_failed = 0;     // could not be: removed, and the new oldest fixed
   using Factors = meta::TypeList<MarginalPrior>;  // the tree holds marginalization priors
 
  private:
-  template <class TreeT>
-  void removeOldest(TreeT& tree) {
-    const bool kept = detail::WindowCommon::removeOldest(tree, params.oldest);
-    marginalized_total += kept;
-    marginalize_failed += params.oldest == OldestPolicy::kMarginalize && !kept;
-    if (params.oldest == OldestPolicy::kMarginalize && !kept) anchor_ = OldestPolicy::kFix;
-  }
-  OldestPolicy anchor_ = OldestPolicy::kFix;  // what anchorOldest does after this slide
   std::vector<tree::NodeRef> constrained_;  // before a slide; its capacity is kept
 };
 
-struct DualRateWindow {
+struct DualRateWindow : detail::WindowCounts {
   static constexpr bool kIsTreeManager = true;
   struct Params {
     std::size_t window = 20;  // keyframes kept in all
@@ -288,20 +276,13 @@ struct DualRateWindow {
         ++removed_total;
       }
     }
-    OldestPolicy anchor = params.oldest;
-    while (tree.numFrames() > (params.window < 2 ? 2 : params.window)) {
-      const bool kept = detail::WindowCommon::removeOldest(tree, params.oldest);
-      marginalized_total += kept;
-      if (params.oldest == OldestPolicy::kMarginalize && !kept) ++marginalize_failed, anchor = OldestPolicy::kFix;
-      ++removed_total;
-    }
+    const OldestPolicy anchor =
+        detail::WindowCommon::removeOldest(tree, params.window < 2 ? 2 : params.window, params.oldest, *this);
     if (params.remove_orphan_landmarks) detail::WindowCommon::removeOrphanedLandmarks(tree, constrained_);
     detail::WindowCommon::anchorOldest(tree, anchor, params.prior_sigma);
   }
 
   Params params{};
-  std::size_t removed_total = 0;
-  std::size_t marginalized_total = 0, marginalize_failed = 0;  // as SlidingWindow's
   using Factors = meta::TypeList<MarginalPrior>;
   std::size_t joined_total = 0;    // motion factor pairs joined around a thinned keyframe
   std::size_t unjoined_total = 0;  // pairs that could not be joined: removed with the keyframe
