@@ -10,7 +10,7 @@ seconds=${WOLFPACK_FUZZ_SECONDS:-60}
 jobs=${WOLFPACK_JOBS:-2}
 missing=()
 for p in clang libclang-rt-14-dev; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  [ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" = "install ok installed" ] || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then  # as .ci/setup.sh installs the build's packages
   env DEBIAN_FRONTEND=noninteractive apt-get update
