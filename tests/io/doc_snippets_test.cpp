@@ -5,6 +5,7 @@
 
 #include <wolfpack/io/error.hpp>
 #include <wolfpack/io/euroc.hpp>
+#include <wolfpack/io/g2o.hpp>
 #include <wolfpack/io/position_fixes.hpp>
 #include <wolfpack/io/tum.hpp>
 
@@ -71,4 +72,28 @@ TEST_CASE("doc snippet: io/position_fixes.hpp", "[io][docs]") {
     CHECK(back[i].sigma == fixes[i].sigma);
   }
   std::filesystem::remove(path);
+}
+
+TEST_CASE("doc snippet: io/g2o.hpp", "[io][docs]") {
+  const std::string dir = std::filesystem::temp_directory_path().string();
+  const std::string path = dir + "/wolfpack_doc_in.g2o", out_path = dir + "/wolfpack_doc_out.g2o";
+  std::ofstream(path) << "VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0.1\nEDGE_SE2 0 1 1 0 0.1 100 0 0 100 0 400\n";
+  std::size_t edges = 0;
+  auto use = [&](long from, long to, const Eigen::VectorXd& z, const Eigen::MatrixXd& info) {
+    CHECK(from == 0);
+    CHECK(to == 1);
+    CHECK(z == Eigen::Vector3d(1, 0, 0.1));
+    CHECK(info(2, 2) == 400);
+    ++edges;
+  };
+  // doc-snippet: include/wolfpack/io/g2o.hpp
+  io::G2oGraph g = io::readG2o(path);                 // g.dim: 2 or 3
+  for (const io::G2oEdge& e : g.edges) use(e.from, e.to, e.measurement, e.information);
+  io::writeG2o(out_path, g);
+  // doc-snippet-end
+  CHECK(g.dim == 2);
+  CHECK(edges == 1);
+  CHECK(io::readG2o(out_path).edges.front().information == g.edges.front().information);
+  std::filesystem::remove(path);
+  std::filesystem::remove(out_path);
 }
