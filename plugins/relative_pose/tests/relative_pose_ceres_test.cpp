@@ -1,9 +1,11 @@
-// RelativePose<Space2d> through the Ceres adapter (CostFunctionOf): Ceres's GradientChecker with
-// LieManifold on the SO2 blocks, its tangent Jacobians compared with the shared checker's rule.
+// RelativePose<Space2d> and ChordalRelativePose<Space3d> through the Ceres adapter (CostFunctionOf): Ceres's GradientChecker with
+// LieManifold on the rotation blocks, its tangent Jacobians compared with the shared checker's rule.
 #include "support/jacobian_check.hpp"
 
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/lie/so2.hpp>
+#include <wolfpack/lie/so3.hpp>
+#include <wolfpack/plugins/relative_pose/chordal_relative_pose.hpp>
 #include <wolfpack/plugins/relative_pose/relative_pose_factor.hpp>
 #include <wolfpack/solver/ceres/cost_function.hpp>
 #include <wolfpack/solver/ceres/manifold.hpp>
@@ -56,6 +58,39 @@ TEST_CASE("loop_closure: RelativePose Ceres cost function passes GradientChecker
     INFO("scene " << k << "\n" << results.error_log);
     REQUIRE(results.return_value);
     REQUIRE(results.local_jacobians.size() == 4);
+    for (std::size_t b = 0; b < results.local_jacobians.size(); ++b) {
+      const test::JacobianComparison c = test::compareJacobians(
+          results.local_jacobians[b], results.local_numeric_jacobians[b], 1e-6, "GradientChecker numeric");
+      INFO("block " << b << "\n" << c.report);
+      CHECK(c.ok);
+    }
+  }
+}
+
+TEST_CASE("loop_closure: ChordalRelativePose 3D Ceres cost function passes GradientChecker", "[relative_pose][ceres]") {
+  using Cost = cb::CostFunctionOf<ChordalRelativePose<Space3d>>;
+  std::mt19937 rng(18);
+  std::uniform_real_distribution<double> u(-3.0, 3.0), a(-1.0, 1.0);
+  for (int k = 0; k < 5; ++k) {
+    const lie::R3d p_i(Eigen::Vector3d(u(rng), u(rng), u(rng))), p_j(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    const lie::SO3d o_i = lie::SO3d::exp(Eigen::Vector3d(a(rng), a(rng), a(rng)));
+    const lie::SO3d o_j = lie::SO3d::exp(Eigen::Vector3d(a(rng), a(rng), a(rng)));
+    const Cost cost(ChordalRelativePose<Space3d>(Eigen::Vector3d(u(rng), u(rng), u(rng)),
+                                                 lie::SO3d::exp(Eigen::Vector3d(a(rng), a(rng), a(rng))), 2.0, 5.0));
+    REQUIRE(cost.num_residuals() == 12);
+    REQUIRE(cost.parameter_block_sizes() == std::vector<int>{3, 4, 3, 4});
+    auto pi = storage(p_i), pj = storage(p_j);
+    auto oi = storage(o_i), oj = storage(o_j);
+    const double* params[] = {pi.data(), oi.data(), pj.data(), oj.data()};
+    const cb::LieManifold<lie::SO3d> so3;
+    const std::vector<const ceres::Manifold*> manifolds{nullptr, &so3, nullptr, &so3};
+    ceres::NumericDiffOptions nd;
+    nd.ridders_relative_initial_step_size = 1e-4;
+    const ceres::GradientChecker checker(&cost, &manifolds, nd);
+    ceres::GradientChecker::ProbeResults results;
+    (void)checker.Probe(params, 1e-6, &results);
+    INFO("scene " << k << "\n" << results.error_log);
+    REQUIRE(results.return_value);
     for (std::size_t b = 0; b < results.local_jacobians.size(); ++b) {
       const test::JacobianComparison c = test::compareJacobians(
           results.local_jacobians[b], results.local_numeric_jacobians[b], 1e-6, "GradientChecker numeric");

@@ -1,4 +1,4 @@
-// RelativePose<Space2d/3d>: zero residual at the truth (measurement computed with plain matrices),
+// RelativePose<Space2d/3d> and ChordalRelativePose (SE-Sync's cost): zero residual at the truth (measurement computed with plain matrices),
 // a known residual off it, and every Jacobian against the shared numeric and autodiff checkers;
 // relative_pose::relativePose() is the residual at z = identity, W = I.
 #include "support/jacobian_check_autodiff.hpp"
@@ -6,6 +6,7 @@
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/lie/so2.hpp>
 #include <wolfpack/lie/so3.hpp>
+#include <wolfpack/plugins/relative_pose/chordal_relative_pose.hpp>
 #include <wolfpack/plugins/relative_pose/relative_pose_factor.hpp>
 
 #include <catch2/catch.hpp>
@@ -46,9 +47,9 @@ Eigen::Vector2d zp2d(const Poses<Space2d>& s) {
   return R.transpose() * (s.p_j.coeffs() - s.p_i.coeffs());
 }
 
-template <class Space>
-void checkAllJacobians(const RelativePose<Space>& f, const Poses<Space>& s) {
-  using F = RelativePose<Space>;
+// Any factor with RelativePose's evaluate() (RelativePose, ChordalRelativePose).
+template <class F, class Space>
+void checkAllJacobians(const F& f, const Poses<Space>& s) {
   Eigen::Matrix<double, F::kR, 1> r;
   typename F::template JP<double> J_pi, J_pj;
   typename F::template JO<double> J_oi, J_oj;
@@ -149,6 +150,57 @@ TEST_CASE("loop_closure: RelativePose Jacobians, numeric and autodiff, 2D and 3D
     W(4, 1) = 0.5;
     checkAllJacobians(RelativePose<Space3d>(Eigen::Vector3d(n(rng), n(rng), n(rng)),
                                             lie::SO3d::exp(Eigen::Vector3d(n(rng), n(rng), n(rng))), W),
+                      s3);
+  }
+}
+
+// SE-Sync's cost term written with plain matrices: τ‖t_j − t_i − R_i z_p‖² + κ‖R_j − R_i R_z‖²_F.
+template <class Space>
+double seSyncTerm(const Poses<Space>& s, const Eigen::Matrix<double, Space::kDim, 1>& zp,
+                  const Eigen::Matrix<double, Space::kDim, Space::kDim>& Rz, double tau, double kappa) {
+  const auto Ri = s.o_i.matrix(), Rj = s.o_j.matrix();
+  return tau * (s.p_j.coeffs() - s.p_i.coeffs() - Ri * zp).squaredNorm() + kappa * (Rj - Ri * Rz).squaredNorm();
+}
+
+TEST_CASE("loop_closure: ChordalRelativePose is zero at the truth and SE-Sync's cost off it", "[relative_pose]") {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> n(-0.3, 0.3);
+  for (int k = 0; k < 10; ++k) {
+    const Poses<Space2d> s = random2d(rng);
+    const lie::SO2d Rz(s.o_j.angle() - s.o_i.angle());
+    const ChordalRelativePose<Space2d> f(zp2d(s), Rz, std::sqrt(40.0), std::sqrt(900.0));
+    CHECK(f.residual(s.p_i, s.o_i, s.p_j, s.o_j).norm() < 1e-12);
+    const Eigen::Vector2d zp_off = zp2d(s) + Eigen::Vector2d(n(rng), n(rng));
+    const lie::SO2d Rz_off(Rz.angle() + n(rng));
+    const ChordalRelativePose<Space2d> g(zp_off, Rz_off, std::sqrt(40.0), std::sqrt(900.0));
+    const double cost = g.residual(s.p_i, s.o_i, s.p_j, s.o_j).squaredNorm();
+    CHECK(cost > 1e-3);
+    CHECK(cost == Approx(seSyncTerm(s, zp_off, Rz_off.matrix(), 40.0, 900.0)).epsilon(1e-12));
+
+    const Poses<Space3d> s3 = random3d(rng);
+    const Eigen::Matrix3d Ri = s3.o_i.matrix(), Rj = s3.o_j.matrix();
+    const Eigen::Vector3d zp = Ri.transpose() * (s3.p_j.coeffs() - s3.p_i.coeffs());
+    const lie::SO3d Rz3(Eigen::Matrix3d(Ri.transpose() * Rj));
+    CHECK(ChordalRelativePose<Space3d>(zp, Rz3, 3.0, 20.0).residual(s3.p_i, s3.o_i, s3.p_j, s3.o_j).norm() < 1e-12);
+    const Eigen::Vector3d zp3_off = zp + Eigen::Vector3d(n(rng), n(rng), n(rng));
+    const lie::SO3d Rz3_off = Rz3.compose(lie::SO3d::exp(Eigen::Vector3d(n(rng), n(rng), n(rng))));
+    const double cost3 =
+        ChordalRelativePose<Space3d>(zp3_off, Rz3_off, 3.0, 20.0).residual(s3.p_i, s3.o_i, s3.p_j, s3.o_j).squaredNorm();
+    CHECK(cost3 > 1e-3);
+    CHECK(cost3 == Approx(seSyncTerm(s3, zp3_off, Rz3_off.matrix(), 9.0, 400.0)).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("loop_closure: ChordalRelativePose Jacobians, numeric and autodiff, 2D and 3D", "[relative_pose][jacobian]") {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> n(-0.3, 0.3);
+  for (int k = 0; k < 10; ++k) {
+    INFO("scene " << k);
+    const Poses<Space2d> s2 = random2d(rng);
+    checkAllJacobians(ChordalRelativePose<Space2d>(zp2d(s2) + Eigen::Vector2d(n(rng), n(rng)), lie::SO2d(n(rng)), 2.0, 7.0), s2);
+    const Poses<Space3d> s3 = random3d(rng);
+    checkAllJacobians(ChordalRelativePose<Space3d>(Eigen::Vector3d(n(rng), n(rng), n(rng)),
+                                                   lie::SO3d::exp(Eigen::Vector3d(n(rng), n(rng), n(rng))), 3.0, 5.0),
                       s3);
   }
 }
