@@ -126,6 +126,9 @@ include(cmake/WolfpackWarnings.cmake)
 # Cross-builds for the Cortex-M4F (wolfpack_add_firmware_test, usable from tests/ too).
 include(cmake/WolfpackFirmware.cmake)
 
+# The recorded datasets (../shared/data, never copied here): tests, examples and benchmarks read them.
+set(WOLFPACK_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "The recorded datasets (shared/data)")
+
 if(WOLFPACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -19,6 +19,13 @@ if(TARGET wolfpack::ceres AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/problem_bench.c
   target_include_directories(problem_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()
 
+# Pose graphs to SE-Sync's optimum: wolfpack's solve against Ceres used directly (issue 12).
+if(TARGET pose_graph_run AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pose_graph_bench.cpp)
+  wolfpack_add_benchmark(pose_graph_bench pose_graph_bench.cpp)
+  target_link_libraries(pose_graph_bench PRIVATE pose_graph_run)
+  target_compile_definitions(pose_graph_bench PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")
+endif()
+
 # compile_time_bench (not part of `all`: `cmake --build build --target compile_time_bench`): the cost
 # of compiling representative user TUs, measured one at a time with Ceres' hello world as yardstick.
 set(_ct ${CMAKE_CURRENT_SOURCE_DIR}/compile_time)

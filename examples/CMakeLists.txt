@@ -66,3 +66,23 @@ if(TARGET imu_gnss AND WOLFPACK_BUILD_TESTS)
   set_tests_properties("examples: imu_gnss runs its simulated default" PROPERTIES
     PASS_REGULAR_EXPRESSION "leaving the window: +RMSE 0\\.0[0-9]")
 endif()
+
+# g2o pose graphs to SE-Sync's certified optimum (issue 12, item 1): examples/pose_graph/.
+# pose_graph_run.cpp is the one TU that instantiates the 2D and 3D solves; the program and the
+# tests link it.
+if(TARGET wolfpack::ceres)
+  add_library(pose_graph_run STATIC pose_graph/pose_graph_run.cpp)
+  target_link_libraries(pose_graph_run PUBLIC wolfpack::ceres wolfpack::plugin_relative_pose)
+  wolfpack_warnings(pose_graph_run)
+  add_executable(pose_graph pose_graph/pose_graph.cpp)
+  target_link_libraries(pose_graph PRIVATE pose_graph_run)
+  target_compile_definitions(pose_graph PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")
+  wolfpack_warnings(pose_graph)
+endif()
+if(TARGET pose_graph AND WOLFPACK_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  wolfpack_add_test(example_pose_graph_tests SOURCES pose_graph/pose_graph_test.cpp LIBS pose_graph_run wolfpack::ceres)
+  add_test(NAME "examples: pose_graph solves the five benchmark sets" COMMAND pose_graph)
+  set_tests_properties("examples: pose_graph solves the five benchmark sets" PROPERTIES
+    PASS_REGULAR_EXPRESSION "sphere2500.g2o +3 +2500 +4949")
+endif()
