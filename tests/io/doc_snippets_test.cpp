@@ -6,12 +6,14 @@
 #include <wolfpack/io/error.hpp>
 #include <wolfpack/io/euroc.hpp>
 #include <wolfpack/io/g2o.hpp>
+#include <wolfpack/io/mrclam.hpp>
 #include <wolfpack/io/position_fixes.hpp>
 #include <wolfpack/io/tum.hpp>
 
 #include <catch2/catch.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -96,4 +98,21 @@ TEST_CASE("doc snippet: io/g2o.hpp", "[io][docs]") {
   CHECK(io::readG2o(out_path).edges.front().information == g.edges.front().information);
   std::filesystem::remove(path);
   std::filesystem::remove(out_path);
+}
+
+TEST_CASE("doc snippet: io/mrclam.hpp", "[io][docs]") {
+  const std::string dir = test::dataPath("mrclam_dataset6");
+  std::size_t landmark_sightings = 0;
+  auto use = [&](int subject, const io::MrclamSighting& s) {
+    CHECK(subject >= 6);
+    CHECK(s.range > 0);
+    ++landmark_sightings;
+  };
+  // doc-snippet: include/wolfpack/io/mrclam.hpp
+  const io::MrclamDataset d = io::readMrclam(dir);          // e.g. ../shared/data/mrclam_dataset6
+  for (const io::MrclamSighting& s : d.robots[0].sightings)
+    if (auto subject = d.subjectOf(s.barcode); subject && d.isLandmark(*subject)) use(*subject, s);
+  // doc-snippet-end
+  CHECK(landmark_sightings > 1000);
+  CHECK(landmark_sightings < d.robots[0].sightings.size());  // the others are robots
 }

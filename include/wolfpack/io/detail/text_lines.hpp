@@ -11,7 +11,8 @@
 //   [wolfpack.io.parse] data.csv:3: time stamp 1000 does not increase
 // Fields are checked in order, so the first bad field is reported before a wrong field count.
 //
-// Invariants: stamps strictly increase (the message quotes the stamp as written in the file);
+// Invariants: stamps strictly increase, or do not decrease where the reader says so (the message
+// quotes the stamp as written in the file);
 // a trailing '\r' (CRLF files) and blanks around comma-separated fields are accepted; a '\r' inside
 // a line (CR-only line ends) is an error; a reader may name its column-name header line, skipped.
 //   * StampFormat kNanoseconds: a decimal integer (no sign, exponent or point rules beyond
@@ -190,13 +191,17 @@ std::string parseLine(std::string_view line, const std::string& where, Separator
   return stamp_text;
 }
 
+/// Whether a file's stamps must strictly increase (one sample per stamp) or may repeat (several
+/// records of one instant, e.g. MRCLAM's sightings of one image).
+enum class StampOrder { kIncreasing, kNonDecreasing };
+
 /// Every data line of a text file of N numbers per line → make(t, values, where), stamps strictly
-/// increasing. `where` ("file:line") is for make's own checks.
+/// increasing (or non-decreasing, by `order`). `where` ("file:line") is for make's own checks.
 /// `header`, when given, is the format's column-name line (e.g. "t_ns,x,y,z,sigma"): as the first
 /// non-comment line, blanks ignored, it is skipped, as a '#' line is; anything else there is data.
 template <int N, class Row, class Make>
 std::vector<Row> readRows(const std::string& path, Separator sep, StampFormat stamp_format, Make make,
-                          std::string_view header = {}) {
+                          std::string_view header = {}, StampOrder order = StampOrder::kIncreasing) {
   std::ifstream in = openOrThrow(path);
   std::vector<Row> rows;
   std::string line;
@@ -221,8 +226,9 @@ std::vector<Row> readRows(const std::string& path, Separator sep, StampFormat st
     double values[N - 1];
     const std::string stamp_text = parseLine<N>(line, where, sep, stamp_format, stamp, values);
     const TimeStamp t = TimeStamp::fromNanoseconds(stamp);
-    if (!rows.empty() && t <= rows.back().t)
-      throw ReadError("wolfpack.io.parse", where, "time stamp " + stamp_text + " does not increase");
+    if (!rows.empty() && (t < rows.back().t || (t == rows.back().t && order == StampOrder::kIncreasing)))
+      throw ReadError("wolfpack.io.parse", where,
+                      "time stamp " + stamp_text + (t == rows.back().t ? " does not increase" : " goes back"));
     rows.push_back(make(t, values, where));
   }
   if (in.bad()) throw ReadError("wolfpack.io.file", path, "read error");
