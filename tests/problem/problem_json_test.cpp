@@ -495,6 +495,10 @@ TEST_CASE("problem json: every motion model's parameters") {
   CHECK(tp.model.noise().lin_noise == 0.1);
   CHECK(tp.model.noise().ang_noise == 0.2);
   CHECK(tp.model.noise().min_var_rate == 3e-6);
+  CHECK(tp.hold == MotionHold::kBackward);  // the default: a sample's rate covers the interval before it
+  CHECK(params::Reader(params::parse(R"({"hold": "forward"})")).as<Odom2dTwistProcessor::Params>().hold == MotionHold::kForward);
+  CHECK_THROWS_WITH(params::Reader(params::parse(R"({"hold": "ahead"})")).as<Odom2dTwistProcessor::Params>(),
+                    Catch::Contains("/hold") && Catch::Contains("backward") && Catch::Contains("forward"));
   // A zero floor would make a standstill's motion factor singular again.
   CHECK_THROWS_WITH(params::Reader(params::parse(R"({"model": {"min_var_rate": 0}})")).as<Odom2dTwistProcessor::Params>(),
                     Catch::Contains("/model/min_var_rate"));

@@ -33,7 +33,7 @@
 //   <vote>    {"enabled", "max_time_span", "max_buffer_length", "max_distance", "max_angle"}
 //   <processor>, by the core template it is:
 //     MotionProcessor    {"model": <model>, "preintegrator": {"max_gap": [s]}, "vote": <vote>,
-//                         "time_tolerance", "reintegration_threshold", "loss": <loss>}
+//                         "hold": "backward" | "forward", "time_tolerance", "reintegration_threshold", "loss": <loss>}
 //       <model>  Odom2d, Odom3d  {"k_disp_to_disp", "k_disp_to_rot", "k_rot_to_rot", "min_disp_var", "min_rot_var"}
 //                Odom2dTwist     {"lin_noise", "ang_noise", "min_var_rate"}
 //                DiffDrive       {"k_wheel_var", "min_wheel_var", "min_var_rate"}
@@ -142,6 +142,11 @@ template <>
 struct EnumNames<OldestPolicy> {
   static constexpr std::array<std::pair<std::string_view, OldestPolicy>, 3> kNames{
       {{"fix", OldestPolicy::kFix}, {"prior", OldestPolicy::kPrior}, {"marginalize", OldestPolicy::kMarginalize}}};
+};
+template <>
+struct EnumNames<MotionHold> {
+  static constexpr std::array<std::pair<std::string_view, MotionHold>, 2> kNames{
+      {{"backward", MotionHold::kBackward}, {"forward", MotionHold::kForward}}};
 };
 template <>
 struct EnumNames<tree::Loss::Kind> {
@@ -430,6 +435,7 @@ void readParams(params::Reader& r, P& p) {
   p.model = r.optional("model", p.model);
   p.preintegrator = r.optional("preintegrator", p.preintegrator);
   p.vote = r.optional("vote", p.vote);
+  p.hold = r.optional("hold", p.hold);
   detail::json::readTimingAndLoss(r, p);
   // A tolerance is a fraction of a sample step; one as long as max_gap (the longest step) reaches
   // across the buffer: another sensor's keyframe anywhere in it closed the whole buffer there.

@@ -45,6 +45,7 @@
 
 #include <concepts>
 #include <cstddef>
+#include <cstdint>
 #include <type_traits>
 
 namespace wolfpack {
@@ -58,6 +59,12 @@ concept ChecksDatum = requires(const X& x) {
 };
 
 /// When a processor asks for a keyframe (each 0 = that criterion off).
+/// Which interval a motion sample's rate covers (MotionProcessor::Params::hold).
+enum class MotionHold : std::uint8_t {
+  kBackward,  // u_k over (t_k−1, t_k]: a measured rate (IMU, wheel encoders' mean over the step)
+  kForward,   // u_k over (t_k, t_k+1]: a command held until the next (MRCLAM's odometry)
+};
+
 struct KeyframeVote {
   bool enabled = true;
   double max_time_span = 1.0;         // [s] buffer duration

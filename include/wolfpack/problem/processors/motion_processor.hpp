@@ -15,6 +15,8 @@
 //     cannot be joined any more (the frames between are already linked) and is counted as late;
 //   * initialGuess/state: x_t = x_origin ⊞ Δ̄_origin,t, with x_origin read from the tree (the latest
 //     estimate), so state(t) answers at sensor rate;
+//   * Params::hold: a sample's rate covers (t_k−1, t_k] (kBackward, the pre-integrator's convention:
+//     an IMU's sample) or (t_k, t_k+1] (kForward: a command held until the next one, MRCLAM's);
 //   * after a solve, a calibration that moved by more than Params::reintegration_threshold
 //     re-integrates the buffer (Preintegrator::updateCalibration).
 //
@@ -51,6 +53,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <optional>
 
 namespace wolfpack {
 
@@ -76,6 +79,7 @@ class MotionProcessor {
     Model model{};
     motion::PreintegratorParams<Model> preintegrator{};
     KeyframeVote vote{};
+    MotionHold hold = MotionHold::kBackward;  // which interval a sample's rate covers
     double time_tolerance = 0.0025;         // [s] half a sample period is a good choice
     double reintegration_threshold = 1e-6;  // |Δc| that triggers a re-integration after a solve
     tree::Loss loss{};
@@ -94,6 +98,12 @@ class MotionProcessor {
   // --- the Problem's hooks ------------------------------------------------------------------
   template <class Ctx>
   motion::Status process(Ctx& ctx, TimeStamp t, const Data& u) {
+    if (params_.hold == MotionHold::kForward) return processHeldForward(ctx, t, u);
+    return integrateSample(ctx, t, u);
+  }
+
+  template <class Ctx>
+  motion::Status integrateSample(Ctx& ctx, TimeStamp t, const Data& u) {
     if (origin_frame_.null()) [[unlikely]] {
       const auto f = ctx.tree().frameAtOrBefore(t);
       if (!f) return refuse(motion::Status::kNotStarted);
@@ -177,6 +187,23 @@ class MotionProcessor {
     } else {
       static_cast<void>(ctx);
     }
+  }
+
+  // MotionHold::kForward: u_k holds over (t_k, t_k+1] (a command until the next one, as MRCLAM logs
+  // them): sample k integrates u_k−1 up to t_k, then u_k waits for the next stamp. A refused sample
+  // (non-finite, out of order, duplicate) leaves the held one in place.
+  template <class Ctx>
+  motion::Status processHeldForward(Ctx& ctx, TimeStamp t, const Data& u) {
+    if (!u.allFinite()) return refuse(motion::Status::kNonFinite);
+    if (!held_) {
+      held_ = Held{t, u};
+      ++stats_.processed;
+      return motion::Status::kOk;
+    }
+    if (t <= held_->t) return refuse(t == held_->t ? motion::Status::kDuplicate : motion::Status::kOutOfOrder);
+    const motion::Status s = integrateSample(ctx, t, held_->u);
+    if (s == motion::Status::kOk || s == motion::Status::kGap) held_ = Held{t, u};  // after a gap: restart here
+    return s;
   }
 
  private:
@@ -336,6 +363,11 @@ class MotionProcessor {
   tree::NodeRef origin_frame_;
   tree::NodeRef origin_capture_;
   JoinQueue<tree::NodeRef, 8> ahead_;  // keyframes ahead of our data: closed when the data reaches them
+  struct Held {
+    TimeStamp t;
+    Data u;
+  };
+  std::optional<Held> held_;  // MotionHold::kForward: the sample whose interval is still open
   ProcessorStats stats_;
 };
 
