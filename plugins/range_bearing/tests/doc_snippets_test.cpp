@@ -1,11 +1,14 @@
 // The plugin's headers' "Minimal use" blocks, compiled and run: the text between the markers is the
 // header's (cmake/check_doc_snippets.cmake compares them), the checks after it say what it promises.
 #include <wolfpack/plugins/range_bearing/point_landmark.hpp>
+#include <wolfpack/plugins/range_bearing/range_bearing_biased.hpp>
 #include <wolfpack/plugins/range_bearing/range_bearing_factor.hpp>
+#include <wolfpack/problem/composition.hpp>
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <type_traits>
 
 using namespace wolfpack;
 
@@ -30,4 +33,16 @@ TEST_CASE("doc snippet: range_bearing_factor.hpp and point_landmark.hpp", "[rang
   // doc-snippet-end
   CHECK(lmk.id == 7);
   static_assert(kFactorFrames<Factor> == 1);
+}
+
+TEST_CASE("doc snippet: range_bearing_biased.hpp", "[range_bearing][docs]") {
+  const double range = 3.0, bearing = 0.4;
+  const Eigen::Matrix2d W = Eigen::Vector2d(10.0, 100.0).asDiagonal();
+  // doc-snippet: plugins/range_bearing/include/wolfpack/plugins/range_bearing/range_bearing_biased.hpp
+  using Rb = Sensor<"rb", RangeBearingBiasedSensor, RangeBearingBiasedProcessor>;
+  // JSON: "rb": {"parameters": {"I": {"value": [0, 0], "sigma": [0.5, 2.0]}}, …}: estimated from 0
+  RangeBearingBiased2d f(Eigen::Vector2d(range, bearing), W);   // W from sqrtInformation(Σ)
+  // doc-snippet-end
+  STATIC_REQUIRE(std::is_same_v<Rb::Policy::StaticKeys, meta::TypeList<key::ExtrinsicP, key::ExtrinsicO, key::Intrinsics<2>>>);
+  CHECK(f.bias(lie::R2d(Eigen::Vector2d(0.1, -1.0))) == Approx(0.1 - 0.16));
 }
