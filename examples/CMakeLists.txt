@@ -86,3 +86,22 @@ if(TARGET pose_graph AND WOLFPACK_BUILD_TESTS)
   set_tests_properties("examples: pose_graph solves the five benchmark sets" PROPERTIES
     PASS_REGULAR_EXPRESSION "sphere2500.g2o +3 +2500 +4949")
 endif()
+
+# MRCLAM Dataset 6, the paper's planar landmark SLAM on real data (issue 12, item 2): examples/mrclam/.
+if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
+  add_library(mrclam_estimator STATIC mrclam/mrclam_estimator.cpp)
+  target_link_libraries(mrclam_estimator PUBLIC wolfpack::ceres wolfpack::json wolfpack::plugin_odometry
+                                                wolfpack::plugin_range_bearing)
+  target_compile_definitions(mrclam_estimator PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  wolfpack_warnings(mrclam_estimator)
+  add_executable(mrclam mrclam/mrclam.cpp)
+  target_link_libraries(mrclam PRIVATE mrclam_estimator)
+  target_compile_definitions(mrclam PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")
+  wolfpack_warnings(mrclam)
+endif()
+if(TARGET mrclam AND WOLFPACK_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  wolfpack_add_test(example_mrclam_tests SOURCES mrclam/mrclam_test.cpp LIBS mrclam_estimator wolfpack::ceres)
+  add_test(NAME "examples: mrclam runs the five robots online" COMMAND mrclam)
+  set_tests_properties("examples: mrclam runs the five robots online" PROPERTIES PASS_REGULAR_EXPRESSION "\n5 +[0-9]+ +0\\.[0-9]")
+endif()

@@ -1,0 +1,203 @@
+// examples/mrclam/mrclam_estimator.cpp — the one TU that instantiates the MRCLAM Estimator
+// (mrclam.hpp declares): the program and the tests link it.
+#include "mrclam.hpp"
+
+#include <wolfpack/plugins/odometry/odometry.hpp>
+#include <wolfpack/plugins/range_bearing/range_bearing_biased.hpp>
+#include <wolfpack/problem/health.hpp>
+#include <wolfpack/problem/problem.hpp>
+#include <wolfpack/problem/problem_json.hpp>
+#include <wolfpack/problem/tree_manager.hpp>
+#include <wolfpack/solver/ceres/backend.hpp>
+#include <wolfpack/solver/ceres/backend_params_json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+namespace wolfpack::examples::mrclam {
+
+using Estimator = Problem<Space2d, Sensor<"odom", Odom2dSensor, Odom2dTwistProcessor>,
+                          Sensor<"rb", RangeBearingBiasedSensor, RangeBearingBiasedProcessor>, SlidingWindow, CeresBackend>;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The commanded (v, ω) held over [t_k, t_k+1), integrated exactly (an arc), from `start` at the
+// first command: the pose at each of `stamps` (sorted).
+std::vector<Eigen::Vector3d> deadReckoning(const std::vector<io::MrclamOdometry>& odo, const Eigen::Vector3d& start,
+                                           const std::vector<TimeStamp>& stamps) {
+  std::vector<Eigen::Vector3d> out;
+  Eigen::Vector3d x = start;
+  auto advance = [](Eigen::Vector3d& p, double v, double w, double dt) {
+    const double dth = w * dt;
+    if (std::abs(dth) < 1e-9) {
+      p.x() += v * dt * std::cos(p.z());
+      p.y() += v * dt * std::sin(p.z());
+    } else {
+      p.x() += v / w * (std::sin(p.z() + dth) - std::sin(p.z()));
+      p.y() += v / w * (std::cos(p.z()) - std::cos(p.z() + dth));
+    }
+    p.z() += dth;
+  };
+  std::size_t k = 0;
+  TimeStamp now = odo.front().t;
+  for (const TimeStamp t : stamps) {
+    while (k + 1 < odo.size() && odo[k + 1].t <= t) {  // the whole interval of command k
+      advance(x, odo[k].v, odo[k].w, (odo[k + 1].t - now).seconds());
+      now = odo[++k].t;
+    }
+    Eigen::Vector3d at = x;
+    if (t > now) advance(at, odo[k].v, odo[k].w, (t - now).seconds());  // inside command k's interval
+    out.push_back(at);
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
+}  // namespace
+
+RunResult run(const io::MrclamDataset& data, const RunOptions& o) {
+  if (o.robot < 1 || o.robot > 5) throw std::invalid_argument("mrclam: robot must be 1…5, got " + std::to_string(o.robot));
+  const io::MrclamRobot& robot = data.robots[static_cast<std::size_t>(o.robot - 1)];
+  if (robot.odometry.empty()) throw std::invalid_argument("mrclam: robot " + std::to_string(o.robot) + " has no odometry");
+  const TimeStamp t0 = robot.odometry.front().t;
+  const TimeStamp t_end = o.seconds > 0 ? t0 + Duration::fromSeconds(o.seconds) : robot.odometry.back().t;
+  const auto start = io::groundTruthAt(robot.groundtruth, t0);
+  if (!start) throw std::invalid_argument("mrclam: no ground truth at the first odometry stamp");
+
+  Estimator::Params params = loadProblemParams<Estimator>(o.params.empty() ? WOLFPACK_EXAMPLES_DIR "/mrclam/mrclam.json" : o.params);
+  params.first_frame.blocks[0].value = Eigen::Vector2d(start->x(), start->y());
+  params.first_frame.blocks[1].value = Eigen::Matrix<double, 1, 1>(start->z());
+  if (o.batch) {  // every keyframe kept, one solve of the whole graph at the end
+    params.manager.window = std::numeric_limits<std::size_t>::max() / 2;
+    params.backend.max_iterations = std::max(params.backend.max_iterations, 100);
+  }
+  auto known = [&](int subject) {
+    return o.map == MapMode::kKnown || (o.map == MapMode::kMixed && subject % 2 == 0);
+  };
+  for (const auto& l : data.landmarks) {
+    if (!known(l.subject)) continue;
+    BlockInit b;
+    b.value = l.p;
+    b.sigma = l.sigma;
+    params.map.push_back({"PointLandmark2d", l.subject, {b}});
+  }
+  if (!o.calibrate) {  // the range bias not modelled: c fixed at 0
+    BlockInit none;
+    none.value = Eigen::Vector2d::Zero();
+    none.fixed = true;
+    std::get<1>(params.sensors).static_params[2] = none;
+  }
+  Estimator est(params);
+
+  RunResult r;
+  std::vector<double> solve_ms;
+  std::map<int, Eigen::Vector2d> landmarks;
+  auto record = [&] {
+    for (const auto& [ns, h] : est.tree().trajectory()) {
+      const auto& s = est.tree().frame(h)->blocks.state;
+      const Eigen::Vector2d p = s.get<key::P>().coeffs();
+      r.trajectory[ns] = Eigen::Vector3d(p.x(), p.y(), s.get<key::O>().value().angle());
+    }
+    est.tree().landmarks<PointLandmark2d>().forEach([&](auto, const auto& n) {
+      landmarks[n.data.id] = n.blocks.state.template get<key::P>().coeffs();
+    });
+  };
+  auto solve = [&] {
+    const auto s0 = Clock::now();
+    const SolveReport s = est.solve();
+    solve_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - s0).count());
+    ++r.solves;
+    if (!s.solved && s.residuals > 0) ++r.solves_failed;  // none: the first keyframe, nothing to solve yet
+    record();
+  };
+
+  const Eigen::Matrix2d cov = Eigen::Vector2d(o.sigma_range * o.sigma_range, o.sigma_bearing * o.sigma_bearing).asDiagonal();
+  const auto w0 = Clock::now();
+  std::size_t i = 0, j = 0, made = est.keyframesMade();
+  std::vector<RangeBearingObservation> obs;
+  const auto& odo = robot.odometry;
+  const auto& sight = robot.sightings;
+  while (i < odo.size() || j < sight.size()) {
+    const bool take_odo = j >= sight.size() || (i < odo.size() && odo[i].t <= sight[j].t);
+    const TimeStamp t = take_odo ? odo[i].t : sight[j].t;
+    if (t > t_end) break;
+    if (take_odo) {
+      (void)est.process<"odom">(t, Eigen::Vector2d(odo[i].v, odo[i].w));  // refusals: est.health()
+      ++i;
+    } else {
+      obs.clear();
+      for (; j < sight.size() && sight[j].t == t; ++j) {
+        const auto subject = data.subjectOf(sight[j].barcode);
+        if (!subject) {
+          ++r.sightings_unknown_barcode;
+          continue;
+        }
+        if (!io::MrclamDataset::isLandmark(*subject)) {
+          ++r.sightings_of_robots;
+          continue;
+        }
+        obs.push_back({.id = *subject, .range = sight[j].range, .bearing = sight[j].bearing, .covariance = cov});
+      }
+      r.sightings_used += obs.size();
+      if (!obs.empty()) (void)est.process<"rb">(t, std::span<const RangeBearingObservation>(obs));
+    }
+    // Online: a solve per keyframe. Batch: the whole graph is kept, and solved every
+    // batch_solve_every keyframes so that each new keyframe and landmark starts from a corrected
+    // estimate (a batch from dead reckoning alone falls into local minima: robots 1 and 3).
+    if (est.keyframesMade() != made && (!o.batch || (o.batch_solve_every > 0 && est.keyframesMade() % o.batch_solve_every == 0))) {
+      made = est.keyframesMade();
+      solve();
+    }
+  }
+  solve();
+  r.seconds_total = std::chrono::duration<double>(Clock::now() - w0).count();
+  r.keyframes = est.keyframesMade();
+  r.solve_ms_median = median(solve_ms);
+  r.solve_ms_max = solve_ms.empty() ? 0 : *std::max_element(solve_ms.begin(), solve_ms.end());
+  r.health = describe(est.health());
+  r.range_bias = est.tree().sensor<1>().blocks.state.get<key::Intrinsics<2>>().coeffs();
+
+  // Errors at the keyframes, against the Vicon poses (no alignment: the start is the truth's).
+  std::vector<TimeStamp> stamps;
+  for (const auto& [ns, x] : r.trajectory) stamps.push_back(TimeStamp::fromNanoseconds(ns));
+  const std::vector<Eigen::Vector3d> dr = deadReckoning(odo, *start, stamps);
+  double se = 0, se_dr = 0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < stamps.size(); ++k) {
+    const auto gt = io::groundTruthAt(robot.groundtruth, stamps[k]);
+    if (!gt) continue;
+    const double e = (r.trajectory[stamps[k].ns()].head<2>() - gt->head<2>()).norm();
+    const double e_dr = (dr[k].head<2>() - gt->head<2>()).norm();
+    se += e * e;
+    se_dr += e_dr * e_dr;
+    r.ate_max = std::max(r.ate_max, e);
+    r.dr_max = std::max(r.dr_max, e_dr);
+    ++n;
+  }
+  r.ate_rmse = n ? std::sqrt(se / static_cast<double>(n)) : 0;
+  r.dr_rmse = n ? std::sqrt(se_dr / static_cast<double>(n)) : 0;
+  double sl = 0;
+  for (const auto& [id, p] : landmarks) {
+    if (known(id)) continue;
+    const io::MrclamLandmark* truth = data.landmark(id);
+    if (!truth) continue;
+    sl += (p - truth->p).squaredNorm();
+    ++r.landmarks_estimated;
+  }
+  r.landmark_rmse = r.landmarks_estimated ? std::sqrt(sl / static_cast<double>(r.landmarks_estimated)) : 0;
+  return r;
+}
+
+}  // namespace wolfpack::examples::mrclam
