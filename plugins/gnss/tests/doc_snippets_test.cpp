@@ -2,6 +2,8 @@
 // header's (cmake/check_doc_snippets.cmake compares them), the checks after it say what it promises.
 #include <wolfpack/plugins/gnss/fix_factor.hpp>
 #include <wolfpack/plugins/gnss/geodetic.hpp>
+#include <wolfpack/plugins/gnss/planar_fix.hpp>
+#include <wolfpack/problem/composition.hpp>
 #include <wolfpack/solver/ceres/cost_function.hpp>
 
 #include <ceres/ceres.h>
@@ -43,4 +45,17 @@ TEST_CASE("doc snippet: fix_factor.hpp", "[gnss][docs]") {
   CHECK(r.norm() < 1e-9);
   CHECK(J_q.isZero());  // no lever arm: the orientation does not move the antenna
   CHECK(problem.NumResidualBlocks() == 1);
+}
+
+TEST_CASE("doc snippet: planar_fix.hpp", "[gnss][docs]") {
+  const Eigen::Vector2d z(3.0, 4.0);
+  // doc-snippet: plugins/gnss/include/wolfpack/plugins/gnss/planar_fix.hpp
+  using Gnss = Sensor<"gnss", GnssSensor, GnssPlanarFixProcessor>;        // in a Problem<Space2d, …>
+  GnssPlanarFix fix{.p = z, .covariance = Eigen::Matrix2d::Identity() * 0.02 * 0.02};   // est.process<"gnss">(t, fix)
+  // examples/diff_drive: the lever arm estimated with the wheels' calibration
+  // doc-snippet-end
+  STATIC_REQUIRE(Gnss::kName == meta::FixedString{"gnss"});
+  const auto f = gnss::PlanarPolicy::factor(fix);
+  REQUIRE(f);
+  CHECK(f->sqrt_info(0, 0) == Approx(50.0));
 }
