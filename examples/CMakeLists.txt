@@ -105,3 +105,22 @@ if(TARGET mrclam AND WOLFPACK_BUILD_TESTS)
   add_test(NAME "examples: mrclam runs the five robots online" COMMAND mrclam)
   set_tests_properties("examples: mrclam runs the five robots online" PROPERTIES PASS_REGULAR_EXPRESSION "\n5 +[0-9]+ +0\\.[0-9]")
 endif()
+
+# Differential drive self-calibration through the Problem (the paper's Sec. V-B, issue 12 item 4).
+if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
+  add_library(diff_drive_estimator STATIC diff_drive/diff_drive_estimator.cpp)
+  target_link_libraries(diff_drive_estimator PUBLIC wolfpack::ceres wolfpack::json wolfpack::plugin_odometry
+                                                    wolfpack::plugin_gnss)
+  target_compile_definitions(diff_drive_estimator PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  wolfpack_warnings(diff_drive_estimator)
+  add_executable(diff_drive diff_drive/diff_drive.cpp)
+  target_link_libraries(diff_drive PRIVATE diff_drive_estimator)
+  wolfpack_warnings(diff_drive)
+endif()
+if(TARGET diff_drive AND WOLFPACK_BUILD_TESTS)
+  find_package(Catch2 2.13 REQUIRED)
+  wolfpack_add_test(example_diff_drive_tests SOURCES diff_drive/diff_drive_test.cpp LIBS diff_drive_estimator wolfpack::ceres)
+  add_test(NAME "examples: diff_drive calibrates its wheels while it runs" COMMAND diff_drive)
+  set_tests_properties("examples: diff_drive calibrates its wheels while it runs" PROPERTIES
+    PASS_REGULAR_EXPRESSION "error +[-+]0\\.[0-2][0-9][0-9] % [-+]0\\.[0-2][0-9][0-9] % [-+]0\\.[0-2][0-9][0-9] %")
+endif()
