@@ -7,6 +7,7 @@
 #include <wolfpack/io/euroc.hpp>
 #include <wolfpack/io/g2o.hpp>
 #include <wolfpack/io/mrclam.hpp>
+#include <wolfpack/io/victoria_park.hpp>
 #include <wolfpack/io/position_fixes.hpp>
 #include <wolfpack/io/tum.hpp>
 
@@ -115,4 +116,19 @@ TEST_CASE("doc snippet: io/mrclam.hpp", "[io][docs]") {
   // doc-snippet-end
   CHECK(landmark_sightings > 1000);
   CHECK(landmark_sightings < d.robots[0].sightings.size());  // the others are robots
+}
+
+TEST_CASE("doc snippet: io/victoria_park.hpp", "[io][docs]") {
+  const std::string path = test::dataPath("victoria_park/victoria_park.txt");
+  double driven = 0;
+  auto use = [&](int from, int to, const Eigen::Vector3d& delta, const Eigen::Matrix3d& covariance) {
+    CHECK(to > from);  // the ids between are landmarks
+    CHECK(covariance(0, 0) > 0);
+    driven += delta.head<2>().norm();
+  };
+  // doc-snippet: include/wolfpack/io/victoria_park.hpp
+  const io::VictoriaPark vp = io::readVictoriaPark(path);   // ../shared/data/victoria_park/victoria_park.txt
+  for (const io::VpOdometry& o : vp.odometry) use(o.from, o.to, o.delta, o.covariance);
+  // doc-snippet-end
+  CHECK(driven > 100.0);
 }
