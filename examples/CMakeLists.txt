@@ -124,3 +124,21 @@ if(TARGET diff_drive AND WOLFPACK_BUILD_TESTS)
   set_tests_properties("examples: diff_drive calibrates its wheels while it runs" PROPERTIES
     PASS_REGULAR_EXPRESSION "error +[-+]0\\.[0-2][0-9][0-9] % [-+]0\\.[0-2][0-9][0-9] % [-+]0\\.[0-2][0-9][0-9] %")
 endif()
+
+# Victoria Park end to end online (issue 12, item 3): examples/victoria_park/.
+if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
+  add_library(victoria_park_estimator STATIC victoria_park/victoria_park_estimator.cpp)
+  target_link_libraries(victoria_park_estimator PUBLIC wolfpack::ceres wolfpack::json wolfpack::plugin_odometry
+                                                       wolfpack::plugin_range_bearing)
+  target_compile_definitions(victoria_park_estimator PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  wolfpack_warnings(victoria_park_estimator)
+  add_executable(victoria_park victoria_park/victoria_park.cpp)
+  target_link_libraries(victoria_park PRIVATE victoria_park_estimator)
+  target_compile_definitions(victoria_park PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")
+  wolfpack_warnings(victoria_park)
+  if(WOLFPACK_BUILD_TESTS)
+    find_package(Catch2 2.13 REQUIRED)
+    wolfpack_add_test(example_victoria_park_tests SOURCES victoria_park/victoria_park_test.cpp
+                      LIBS victoria_park_estimator wolfpack::ceres)
+  endif()
+endif()
