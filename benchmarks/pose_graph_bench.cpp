@@ -7,6 +7,7 @@
 // Time: one whole solve (wolfpack: the tree, the mirror, Ceres and the write-back; Ceres: building
 // its problem and solving), median over repetitions. Counters: f, the SE-Sync cost reached;
 // iterations.
+#include "../examples/common/data_dir.hpp"
 #include "../examples/pose_graph/pose_graph_run.hpp"
 
 #include <wolfpack/io/g2o.hpp>
@@ -32,10 +33,7 @@ namespace run = wolfpack::examples::pose_graph;
 
 namespace {
 
-std::string graphPath(const char* name) {
-  const char* env = std::getenv("WOLFPACK_DATA_DIR");
-  return std::string(env && *env ? env : WOLFPACK_DATA_DIR) + "/posegraphs/" + name;
-}
+std::string graphPath(const char* name) { return wolfpack::examples::dataDir() + "/posegraphs/" + name; }
 
 struct Chordal2d {
   double zx, zy, Rz00, Rz10, Rz01, Rz11, st, sk;

@@ -67,78 +67,47 @@ if(TARGET imu_gnss AND WOLFPACK_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "leaving the window: +RMSE 0\\.0[0-9]")
 endif()
 
-# g2o pose graphs to SE-Sync's certified optimum (issue 12, item 1): examples/pose_graph/.
-# pose_graph_run.cpp is the one TU that instantiates the 2D and 3D solves; the program and the
-# tests link it.
-if(TARGET wolfpack::ceres)
-  add_library(pose_graph_run STATIC pose_graph/pose_graph_run.cpp)
-  target_link_libraries(pose_graph_run PUBLIC wolfpack::ceres wolfpack::plugin_relative_pose)
-  wolfpack_warnings(pose_graph_run)
-  add_executable(pose_graph pose_graph/pose_graph.cpp)
-  target_link_libraries(pose_graph PRIVATE pose_graph_run)
-  target_compile_definitions(pose_graph PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")
-  wolfpack_warnings(pose_graph)
-endif()
-if(TARGET pose_graph AND WOLFPACK_BUILD_TESTS)
-  find_package(Catch2 2.13 REQUIRED)
-  wolfpack_add_test(example_pose_graph_tests SOURCES pose_graph/pose_graph_test.cpp LIBS pose_graph_run wolfpack::ceres)
-  add_test(NAME "examples: pose_graph solves the five benchmark sets" COMMAND pose_graph)
-  set_tests_properties("examples: pose_graph solves the five benchmark sets" PROPERTIES
-    PASS_REGULAR_EXPRESSION "sphere2500.g2o +3 +2500 +4949")
-endif()
-
-# MRCLAM Dataset 6, the paper's planar landmark SLAM on real data (issue 12, item 2): examples/mrclam/.
-if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
-  add_library(mrclam_estimator STATIC mrclam/mrclam_estimator.cpp)
-  target_link_libraries(mrclam_estimator PUBLIC wolfpack::ceres wolfpack::json wolfpack::plugin_odometry
-                                                wolfpack::plugin_range_bearing)
-  target_compile_definitions(mrclam_estimator PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  wolfpack_warnings(mrclam_estimator)
-  add_executable(mrclam mrclam/mrclam.cpp)
-  target_link_libraries(mrclam PRIVATE mrclam_estimator)
-  target_compile_definitions(mrclam PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")
-  wolfpack_warnings(mrclam)
-endif()
-if(TARGET mrclam AND WOLFPACK_BUILD_TESTS)
-  find_package(Catch2 2.13 REQUIRED)
-  wolfpack_add_test(example_mrclam_tests SOURCES mrclam/mrclam_test.cpp LIBS mrclam_estimator wolfpack::ceres)
-  add_test(NAME "examples: mrclam runs the five robots online" COMMAND mrclam)
-  set_tests_properties("examples: mrclam runs the five robots online" PROPERTIES PASS_REGULAR_EXPRESSION "\n5 +[0-9]+ +0\\.[0-9]")
-endif()
-
-# Differential drive self-calibration through the Problem (the paper's Sec. V-B, issue 12 item 4).
-if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
-  add_library(diff_drive_estimator STATIC diff_drive/diff_drive_estimator.cpp)
-  target_link_libraries(diff_drive_estimator PUBLIC wolfpack::ceres wolfpack::json wolfpack::plugin_odometry
-                                                    wolfpack::plugin_gnss)
-  target_compile_definitions(diff_drive_estimator PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  wolfpack_warnings(diff_drive_estimator)
-  add_executable(diff_drive diff_drive/diff_drive.cpp)
-  target_link_libraries(diff_drive PRIVATE diff_drive_estimator)
-  wolfpack_warnings(diff_drive)
-endif()
-if(TARGET diff_drive AND WOLFPACK_BUILD_TESTS)
-  find_package(Catch2 2.13 REQUIRED)
-  wolfpack_add_test(example_diff_drive_tests SOURCES diff_drive/diff_drive_test.cpp LIBS diff_drive_estimator wolfpack::ceres)
-  add_test(NAME "examples: diff_drive calibrates its wheels while it runs" COMMAND diff_drive)
-  set_tests_properties("examples: diff_drive calibrates its wheels while it runs" PROPERTIES
-    PASS_REGULAR_EXPRESSION "error +[-+]0\\.[0-2][0-9][0-9] % [-+]0\\.[0-2][0-9][0-9] % [-+]0\\.[0-2][0-9][0-9] %")
-endif()
-
-# Victoria Park end to end online (issue 12, item 3): examples/victoria_park/.
-if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
-  add_library(victoria_park_estimator STATIC victoria_park/victoria_park_estimator.cpp)
-  target_link_libraries(victoria_park_estimator PUBLIC wolfpack::ceres wolfpack::json wolfpack::plugin_odometry
-                                                       wolfpack::plugin_range_bearing)
-  target_compile_definitions(victoria_park_estimator PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-  wolfpack_warnings(victoria_park_estimator)
-  add_executable(victoria_park victoria_park/victoria_park.cpp)
-  target_link_libraries(victoria_park PRIVATE victoria_park_estimator)
-  target_compile_definitions(victoria_park PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")
-  wolfpack_warnings(victoria_park)
+# wolfpack_add_application(<name> ESTIMATOR <lib> LIBS <libs>…): examples/<name>/ as the applications
+# are laid out — <lib>.cpp the one TU that instantiates its estimator (a static library, so the program
+# and the tests compile only its declarations), <name>.cpp the program, <name>_test.cpp its tests
+# (example_<name>_tests). The program and the tests read ../shared/data through WOLFPACK_DATA_DIR.
+function(wolfpack_add_application name)
+  cmake_parse_arguments(ARG "" "ESTIMATOR" "LIBS" ${ARGN})
+  add_library(${ARG_ESTIMATOR} STATIC ${name}/${ARG_ESTIMATOR}.cpp)
+  target_link_libraries(${ARG_ESTIMATOR} PUBLIC ${ARG_LIBS})
+  target_compile_definitions(${ARG_ESTIMATOR} PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  wolfpack_warnings(${ARG_ESTIMATOR})
+  add_executable(${name} ${name}/${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${ARG_ESTIMATOR})
+  target_compile_definitions(${name} PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")
+  wolfpack_warnings(${name})
   if(WOLFPACK_BUILD_TESTS)
     find_package(Catch2 2.13 REQUIRED)
-    wolfpack_add_test(example_victoria_park_tests SOURCES victoria_park/victoria_park_test.cpp
-                      LIBS victoria_park_estimator wolfpack::ceres)
+    wolfpack_add_test(example_${name}_tests SOURCES ${name}/${name}_test.cpp LIBS ${ARG_ESTIMATOR} wolfpack::ceres)
+  endif()
+endfunction()
+
+# The paper's applications on real data and in simulation (issue 12). Each README holds its numbers.
+if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
+  # g2o pose graphs to SE-Sync's certified optimum: the 2D and 3D solves in one TU.
+  wolfpack_add_application(pose_graph ESTIMATOR pose_graph_run LIBS wolfpack::ceres wolfpack::plugin_relative_pose)
+  # MRCLAM Dataset 6: planar landmark SLAM, the range bias self-calibrated.
+  wolfpack_add_application(mrclam ESTIMATOR mrclam_estimator
+                           LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_odometry wolfpack::plugin_range_bearing)
+  # A differential drive calibrated while it runs (the paper's Sec. V-B), simulated.
+  wolfpack_add_application(diff_drive ESTIMATOR diff_drive_estimator
+                           LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_odometry wolfpack::plugin_gnss)
+  # Victoria Park end to end online.
+  wolfpack_add_application(victoria_park ESTIMATOR victoria_park_estimator
+                           LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_odometry wolfpack::plugin_range_bearing)
+  if(WOLFPACK_BUILD_TESTS)
+    add_test(NAME "examples: pose_graph solves the five benchmark sets" COMMAND pose_graph)
+    set_tests_properties("examples: pose_graph solves the five benchmark sets" PROPERTIES
+      PASS_REGULAR_EXPRESSION "sphere2500.g2o +3 +2500 +4949")
+    add_test(NAME "examples: mrclam runs the five robots online" COMMAND mrclam)
+    set_tests_properties("examples: mrclam runs the five robots online" PROPERTIES PASS_REGULAR_EXPRESSION "\n5 +[0-9]+ +0\\.[0-9]")
+    add_test(NAME "examples: diff_drive calibrates its wheels while it runs" COMMAND diff_drive)
+    set_tests_properties("examples: diff_drive calibrates its wheels while it runs" PROPERTIES
+      PASS_REGULAR_EXPRESSION "error +[-+]0\\.[0-2][0-9][0-9] % [-+]0\\.[0-2][0-9][0-9] % [-+]0\\.[0-2][0-9][0-9] %")
   endif()
 endif()

@@ -9,6 +9,8 @@
 // alignment), dead reckoning's, the estimated landmarks' RMSE, the solve time, what was not used.
 #include "mrclam.hpp"
 
+#include "../common/data_dir.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -62,10 +64,7 @@ int main(int argc, char** argv) try {
       return usage("unknown argument " + a);
     }
   }
-  if (dir.empty()) {
-    const char* env = std::getenv("WOLFPACK_DATA_DIR");
-    dir = std::string(env && *env ? env : WOLFPACK_DATA_DIR) + "/mrclam_dataset6";
-  }
+  if (dir.empty()) dir = wolfpack::examples::dataDir() + "/mrclam_dataset6";
   const wolfpack::io::MrclamDataset data = wolfpack::io::readMrclam(dir);
   std::printf("%-5s %9s %9s %9s %9s %9s %10s %4s %9s %9s %7s %7s %6s\n", "robot", "keyframes", "ATE rmse", "ATE max",
               "DR rmse", "DR max", "lm rmse", "lms", "solve ms", "max ms", "used", "robots", "failed");

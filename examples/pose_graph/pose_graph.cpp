@@ -11,6 +11,8 @@
 // (and the relative gap), g2o's χ², iterations and times. Exit 1 if a file cannot be read or a solve fails.
 #include "pose_graph_run.hpp"
 
+#include "../common/data_dir.hpp"
+
 #include <wolfpack/io/error.hpp>
 
 #include <cmath>
@@ -23,16 +25,6 @@
 namespace pg = wolfpack::examples::pose_graph;
 
 namespace {
-
-std::string dataDir(const std::string& flag) {
-  if (!flag.empty()) return flag;
-  if (const char* env = std::getenv("WOLFPACK_DATA_DIR"); env && *env) return env;
-#ifdef WOLFPACK_DATA_DIR
-  return WOLFPACK_DATA_DIR;
-#else
-  return "../shared/data";
-#endif
-}
 
 int usage(const std::string& why) {
   std::fprintf(stderr, "pose_graph: %s\nusage: pose_graph [--init chordal|odometry|file] [--objective isotropic|information] "
@@ -74,7 +66,7 @@ int main(int argc, char** argv) {
   }
   if (files.empty())
     for (const char* f : {"intel.g2o", "MIT.g2o", "manhattan.g2o", "parking-garage.g2o", "sphere2500.g2o"})
-      files.push_back(dataDir(data) + "/posegraphs/" + f);
+      files.push_back((data.empty() ? wolfpack::examples::dataDir() : data) + "/posegraphs/" + f);
   if (!o.out.empty() && files.size() != 1) return usage("--out needs exactly one input file");
 
   std::printf("%-20s %2s %6s %6s %12s %12s %10s %9s %12s %5s %8s %8s\n", "file", "d", "poses", "edges", "f(init)",

@@ -5,6 +5,8 @@
 // Usage: victoria_park [--data FILE] [--out graph.dot] [--params FILE] [--poses N]
 #include "victoria_park.hpp"
 
+#include "../common/data_dir.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -27,10 +29,7 @@ int main(int argc, char** argv) try {
       return 2;
     }
   }
-  if (file.empty()) {
-    const char* env = std::getenv("WOLFPACK_DATA_DIR");
-    file = std::string(env && *env ? env : WOLFPACK_DATA_DIR) + "/victoria_park/victoria_park.txt";
-  }
+  if (file.empty()) file = wolfpack::examples::dataDir() + "/victoria_park/victoria_park.txt";
   const vp::RunResult r = vp::run(wolfpack::io::readVictoriaPark(file), o);
   std::printf("poses %zu (%.0f m driven), keyframes %zu, sightings %zu, landmarks %zu\n", r.poses, r.odometry_length,
               r.keyframes, r.sightings, r.landmarks);

@@ -32,6 +32,26 @@ std::array<double, G::kAmbientDim> storage(const G& g) {
   Eigen::Map<typename G::Coeffs>{a.data()} = g.coeffs();
   return a;
 }
+
+// Ceres' GradientChecker on the cost at `params` (manifolds per block, nullptr for ℝⁿ), each
+// tangent Jacobian compared with its numeric one by the shared checker's rule.
+void checkGradients(const ceres::CostFunction& cost, const double* const* params,
+                    const std::vector<const ceres::Manifold*>& manifolds) {
+  ceres::NumericDiffOptions nd;
+  nd.ridders_relative_initial_step_size = 1e-4;
+  const ceres::GradientChecker checker(&cost, &manifolds, nd);
+  ceres::GradientChecker::ProbeResults results;
+  (void)checker.Probe(params, 1e-6, &results);
+  INFO(results.error_log);
+  REQUIRE(results.return_value);
+  REQUIRE(results.local_jacobians.size() == manifolds.size());
+  for (std::size_t b = 0; b < results.local_jacobians.size(); ++b) {
+    const test::JacobianComparison c = test::compareJacobians(
+        results.local_jacobians[b], results.local_numeric_jacobians[b], 1e-6, "GradientChecker numeric");
+    INFO("block " << b << "\n" << c.report);
+    CHECK(c.ok);
+  }
+}
 }  // namespace
 
 TEST_CASE("loop_closure: RelativePose Ceres cost function passes GradientChecker", "[relative_pose][ceres]") {
@@ -49,21 +69,8 @@ TEST_CASE("loop_closure: RelativePose Ceres cost function passes GradientChecker
     auto pi = storage(p_i), oi = storage(o_i), pj = storage(p_j), oj = storage(o_j);
     const double* params[] = {pi.data(), oi.data(), pj.data(), oj.data()};
     const cb::LieManifold<lie::SO2d> so2;
-    const std::vector<const ceres::Manifold*> manifolds{nullptr, &so2, nullptr, &so2};
-    ceres::NumericDiffOptions nd;
-    nd.ridders_relative_initial_step_size = 1e-4;
-    const ceres::GradientChecker checker(&cost, &manifolds, nd);
-    ceres::GradientChecker::ProbeResults results;
-    (void)checker.Probe(params, 1e-6, &results);
-    INFO("scene " << k << "\n" << results.error_log);
-    REQUIRE(results.return_value);
-    REQUIRE(results.local_jacobians.size() == 4);
-    for (std::size_t b = 0; b < results.local_jacobians.size(); ++b) {
-      const test::JacobianComparison c = test::compareJacobians(
-          results.local_jacobians[b], results.local_numeric_jacobians[b], 1e-6, "GradientChecker numeric");
-      INFO("block " << b << "\n" << c.report);
-      CHECK(c.ok);
-    }
+    INFO("scene " << k);
+    checkGradients(cost, params, {nullptr, &so2, nullptr, &so2});
   }
 }
 
@@ -83,19 +90,7 @@ TEST_CASE("loop_closure: ChordalRelativePose 3D Ceres cost function passes Gradi
     auto oi = storage(o_i), oj = storage(o_j);
     const double* params[] = {pi.data(), oi.data(), pj.data(), oj.data()};
     const cb::LieManifold<lie::SO3d> so3;
-    const std::vector<const ceres::Manifold*> manifolds{nullptr, &so3, nullptr, &so3};
-    ceres::NumericDiffOptions nd;
-    nd.ridders_relative_initial_step_size = 1e-4;
-    const ceres::GradientChecker checker(&cost, &manifolds, nd);
-    ceres::GradientChecker::ProbeResults results;
-    (void)checker.Probe(params, 1e-6, &results);
-    INFO("scene " << k << "\n" << results.error_log);
-    REQUIRE(results.return_value);
-    for (std::size_t b = 0; b < results.local_jacobians.size(); ++b) {
-      const test::JacobianComparison c = test::compareJacobians(
-          results.local_jacobians[b], results.local_numeric_jacobians[b], 1e-6, "GradientChecker numeric");
-      INFO("block " << b << "\n" << c.report);
-      CHECK(c.ok);
-    }
+    INFO("scene " << k);
+    checkGradients(cost, params, {nullptr, &so3, nullptr, &so3});
   }
 }

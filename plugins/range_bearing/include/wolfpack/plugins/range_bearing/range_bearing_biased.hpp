@@ -95,11 +95,7 @@ struct RangeBearingBiasedSensor {
 namespace range_bearing {
 struct BiasedTrackerPolicy : TrackerPolicy {
   using Factor = RangeBearingBiased2d;
-  static std::optional<Factor> factor(const Observation& o) {
-    const auto W = sqrtInformation(o.covariance);
-    if (!W) return std::nullopt;
-    return Factor(Eigen::Vector2d(o.range, o.bearing), *W);
-  }
+  static std::optional<Factor> factor(const Observation& o) { return factorOf<Factor>(o); }
   template <class Frame, class SensorNode, class LandmarkNode>
   static void initialize(const Frame& f, const SensorNode& s, const Observation& o, LandmarkNode& l) {
     const Factor model(Eigen::Vector2d(o.range, o.bearing), Eigen::Matrix2d::Identity());

@@ -44,10 +44,14 @@ struct TrackerPolicy {
   static Landmark makeLandmark(const Observation& o) { return Landmark{o.id}; }
   static Eigen::Vector2d vector(const Observation& o) { return Eigen::Vector2d(o.range, o.bearing); }
   static const Eigen::Matrix2d& covariance(const Observation& o) { return o.covariance; }
-  static std::optional<Factor> factor(const Observation& o) {
+  static std::optional<Factor> factor(const Observation& o) { return factorOf<Factor>(o); }
+  /// F(z, W) of an observation, W from its covariance; nullopt when that is not SPD (any factor
+  /// built from (range, bearing) and W: RangeBearing2d, RangeBearingBiased2d).
+  template <class F>
+  static std::optional<F> factorOf(const Observation& o) {
     const auto W = sqrtInformation(o.covariance);
     if (!W) return std::nullopt;
-    return Factor(Eigen::Vector2d(o.range, o.bearing), *W);
+    return F(Eigen::Vector2d(o.range, o.bearing), *W);
   }
   template <class Frame, class SensorNode, class LandmarkNode>
   static void initialize(const Frame& f, const SensorNode& s, const Observation& o, LandmarkNode& l) {
