@@ -36,6 +36,14 @@ if [ -d "$data/euroc_v1_01_easy" ]; then
   seed io euroc_gt_real 1 "$data/euroc_v1_01_easy/groundtruth_V1_01_easy_fullstate_20hz.csv"
   seed io euroc_sensor_real 2 "$data/euroc_v1_01_easy/mav0/imu0/sensor.yaml"
   seed io euroc_tum_real 4 "$data/euroc_v1_01_easy/groundtruth_V1_01_easy_tum_fullrate.txt"
+  seed io g2o_intel 5 "$data/posegraphs/intel.g2o"
+  seed io g2o_manhattan_repair 15 "$data/posegraphs/manhattan.g2o"
+  seed io g2o_garage 5 "$data/posegraphs/parking-garage.g2o"
+  seed io mrclam_odometry 6 "$data/mrclam_dataset6/Robot1_Odometry.dat"
+  seed io mrclam_measurement 7 "$data/mrclam_dataset6/Robot1_Measurement.dat"
+  seed io mrclam_landmarks 8 "$data/mrclam_dataset6/Landmark_Groundtruth.dat"
+  seed io mrclam_barcodes 8 "$data/mrclam_dataset6/Barcodes.dat"
+  seed io victoria_park 9 "$data/victoria_park/victoria_park.txt"
 fi
 for f in examples/hello_wolfpack*.json; do seed params "$(basename "$f")" 0 "$f"; done
 for f in examples/imu_gnss/*.json; do seed params "$(basename "$f")" 1 "$f"; done

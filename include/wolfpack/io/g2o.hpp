@@ -162,6 +162,8 @@ inline G2oGraph readG2o(const std::string& path, const G2oReadOptions& options =
     const int n = g.dim == 2 ? 3 : 6;
     Eigen::MatrixXd I = detail::upperToSymmetric(v.data() + pose_size, n);
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(I);
+    if (eig.info() != Eigen::Success || !eig.eigenvalues().allFinite())  // finite entries, but too large to decompose
+      throw ReadError("wolfpack.io.range", where, "the information matrix cannot be decomposed (entries too large)");
     const double largest = eig.eigenvalues().maxCoeff(), smallest = eig.eigenvalues().minCoeff();
     if (!(largest > 0) || !(smallest > 1e-12 * largest)) {
       if (!options.repair_information)

@@ -26,6 +26,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <string_view>
@@ -57,7 +58,7 @@ inline VictoriaPark readVictoriaPark(const std::string& path) {
   VictoriaPark vp;
   std::string line;
   auto integer = [](double v, int field, const std::string& where) {
-    if (v != static_cast<double>(static_cast<int>(v)) || v < 0)
+    if (!(v >= 0 && v <= 2e9) || v != std::floor(v))  // range first: a cast of 1e300 to int is undefined
       throw ReadError("wolfpack.io.parse", where, "field " + std::to_string(field) + " is not an index (an integer >= 0)");
     return static_cast<int>(v);
   };
