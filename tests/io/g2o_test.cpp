@@ -103,6 +103,9 @@ TEST_CASE("io: malformed g2o names the file and the line", "[io][g2o][bad-input]
   const io::G2oGraph g = io::readG2o(writeTemp("wp_g10.g2o", indefinite), repair);
   REQUIRE(g.repaired_lines == std::vector<int>{4});
   CHECK(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(g.edges[0].information).eigenvalues().minCoeff() > 0);
+  // Found by fuzzing: finite entries whose eigen-decomposition overflows.
+  CHECK(err("wp_g13.g2o", v + "EDGE_SE2 0 1 1 0 0 1e308 1e308 0 1e308 0 1\n") ==
+        "[wolfpack.io.range] wp_g13.g2o:4: the information matrix cannot be decomposed (entries too large)");
   // Writing refuses what it could not read back.
   io::G2oGraph bad = g;
   bad.vertices[0].pose[0] = std::nan("");

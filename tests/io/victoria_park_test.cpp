@@ -44,4 +44,6 @@ TEST_CASE("io: malformed Victoria Park lines name the file and the line", "[io][
   CHECK(err("wp_v6.txt", odo + "POINT 1 3 1 2\n") == "[wolfpack.io.parse] wp_v6.txt:2: unknown record \"POINT\" (known: ODOMETRY, LANDMARK)");
   CHECK(err("wp_v7.txt", "ODOMETRY 0 1.5 0.1 0 0 0.0001 0 0 4e-06 0 4e-06\n") ==
         "[wolfpack.io.parse] wp_v7.txt:1: field 3 is not an index (an integer >= 0)");
+  CHECK(err("wp_v8.txt", "ODOMETRY 0 1e300 0.1 0 0 0.0001 0 0 4e-06 0 4e-06\n") ==  // no cast of it to int
+        "[wolfpack.io.parse] wp_v8.txt:1: field 3 is not an index (an integer >= 0)");
 }
