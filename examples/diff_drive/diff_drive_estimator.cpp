@@ -77,12 +77,12 @@ RunResult run(const Truth& truth, const RunOptions& o) {
   std::map<std::int64_t, Eigen::Vector3d> truth_at, estimate_at;
   Eigen::Vector3d dr = x;  // dead reckoning with the calibration guess
   std::size_t made = est.keyframesMade();
-  auto record = [&] {
-    for (const auto& [ns, h] : est.tree().trajectory()) {
-      const auto& s = est.tree().frame(h)->blocks.state;
-      estimate_at[ns] = Eigen::Vector3d(s.get<key::P>().coeffs().x(), s.get<key::P>().coeffs().y(), s.get<key::O>().value().angle());
-    }
+  // Each keyframe as it leaves the window (the tree's removal hook), the rest at the end.
+  auto keep = [&](const Estimator::FrameT& f) {
+    const auto& s = f.blocks.state;
+    estimate_at[f.t.ns()] = Eigen::Vector3d(s.get<key::P>().coeffs().x(), s.get<key::P>().coeffs().y(), s.get<key::O>().value().angle());
   };
+  est.tree().onFrameRemoval(keep);
   for (long k = 0; k <= steps; ++k) {
     const TimeStamp t = TimeStamp::fromNanoseconds(std::llround(k * dt * 1e9));
     Eigen::Vector2d u = Eigen::Vector2d::Zero();  // the first sample carries no motion
@@ -108,9 +108,9 @@ RunResult run(const Truth& truth, const RunOptions& o) {
       const SolveReport s = est.solve();
       ++r.solves;
       if (!s.solved && s.residuals > 0) ++r.solves_failed;
-      record();
     }
   }
+  for (const auto& [ns, h] : est.tree().trajectory()) keep(*est.tree().frame(h));
   r.keyframes = est.keyframesMade();
   const auto& sensor = est.tree().sensor<0>();
   r.calib = sensor.blocks.state.get<key::Intrinsics<3>>().coeffs();

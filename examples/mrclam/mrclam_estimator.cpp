@@ -104,23 +104,18 @@ RunResult run(const io::MrclamDataset& data, const RunOptions& o) {
   RunResult r;
   std::vector<double> solve_ms;
   std::map<int, Eigen::Vector2d> landmarks;
-  auto record = [&] {
-    for (const auto& [ns, h] : est.tree().trajectory()) {
-      const auto& s = est.tree().frame(h)->blocks.state;
-      const Eigen::Vector2d p = s.get<key::P>().coeffs();
-      r.trajectory[ns] = Eigen::Vector3d(p.x(), p.y(), s.get<key::O>().value().angle());
-    }
-    est.tree().landmarks<PointLandmark2d>().forEach([&](auto, const auto& n) {
-      landmarks[n.data.id] = n.blocks.state.template get<key::P>().coeffs();
-    });
+  // Each keyframe as it leaves the window (the tree's removal hook), the rest at the end.
+  auto keep = [&](const Estimator::FrameT& f) {
+    const Eigen::Vector2d p = f.blocks.state.get<key::P>().coeffs();
+    r.trajectory[f.t.ns()] = Eigen::Vector3d(p.x(), p.y(), f.blocks.state.get<key::O>().value().angle());
   };
+  est.tree().onFrameRemoval(keep);
   auto solve = [&] {
     const auto s0 = Clock::now();
     const SolveReport s = est.solve();
     solve_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - s0).count());
     ++r.solves;
     if (!s.solved && s.residuals > 0) ++r.solves_failed;  // none: the first keyframe, nothing to solve yet
-    record();
   };
 
   const Eigen::Matrix2d cov = Eigen::Vector2d(o.sigma_range * o.sigma_range, o.sigma_bearing * o.sigma_bearing).asDiagonal();
@@ -163,6 +158,10 @@ RunResult run(const io::MrclamDataset& data, const RunOptions& o) {
   }
   solve();
   r.seconds_total = std::chrono::duration<double>(Clock::now() - w0).count();
+  for (const auto& [ns, h] : est.tree().trajectory()) keep(*est.tree().frame(h));
+  est.tree().landmarks<PointLandmark2d>().forEach([&](auto, const auto& n) {  // the window keeps every one
+    landmarks[n.data.id] = n.blocks.state.template get<key::P>().coeffs();
+  });
   r.keyframes = est.keyframesMade();
   r.solve_ms_median = median(solve_ms);
   r.solve_ms_max = solve_ms.empty() ? 0 : *std::max_element(solve_ms.begin(), solve_ms.end());

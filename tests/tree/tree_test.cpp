@@ -274,3 +274,27 @@ TEST_CASE("tree: frameNear and frameAtOrBefore find keyframes by time") {
 }
 
 }  // namespace wolfpack::test
+
+namespace wolfpack::test {
+TEST_CASE("tree: the frame-removal hook sees each keyframe once, with its last values, before it goes") {
+  Tree t;
+  std::vector<std::pair<std::int64_t, double>> seen;  // stamp, P.x at removal
+  t.onFrameRemoval([&](const Tree::FrameT& f) {
+    seen.emplace_back(f.t.ns(), f.blocks.state.get<key::P>().coeffs().x());
+  });
+  auto a = t.addFrame(at(1.0)), b = t.addFrame(at(2.0)), c = t.addFrame(at(3.0));
+  static_cast<void>(addBetween(t, a, b));
+  static_cast<void>(addBetween(t, b, c));
+  t.frame(a)->blocks.state.get<key::P>().setValue(lie::R2d(Eigen::Vector2d(7.0, 0.0)));
+  REQUIRE(t.remove(Tree::ref(a)));
+  REQUIRE(seen.size() == 1);
+  CHECK(seen[0] == std::pair<std::int64_t, double>(at(1.0).ns(), 7.0));
+  CHECK_FALSE(t.remove(Tree::ref(a)));  // gone: not seen again
+  REQUIRE(t.remove(Tree::ref(c)));
+  CHECK(seen.size() == 2);
+  t.onFrameRemoval({});  // no hook: removal still works
+  REQUIRE(t.remove(Tree::ref(b)));
+  CHECK(seen.size() == 2);
+  CHECK(t.check().ok());
+}
+}  // namespace wolfpack::test

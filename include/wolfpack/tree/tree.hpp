@@ -46,6 +46,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <iterator>
+#include <functional>
 #include <map>
 #include <string>
 #include <tuple>
@@ -337,6 +338,10 @@ class Tree {
 
   // --- removal ------------------------------------------------------------------------------
   void pruneEmptyParents(bool on) { prune_ = on; }
+  /// hook(frame) just before each keyframe is removed (a tree manager's slide, remove(), pruning),
+  /// with its blocks at their last values: how a user keeps the trajectory as it leaves a window.
+  /// One hook per tree; an empty function removes it. It must not change the tree.
+  void onFrameRemoval(std::function<void(const FrameT&)> hook) { frame_removal_ = std::move(hook); }
   bool pruneEmptyParents() const { return prune_; }
 
   /// Removes the node, what hangs from it and the factors constraining it; false for a stale ref.
@@ -615,6 +620,7 @@ class Tree {
   bool removeFrame(Handle<FrameT> h) {
     FrameT* f = frame(h);
     if (!f) return false;
+    if (frame_removal_) frame_removal_(*f);
     const std::vector<NodeRef> caps = f->captures;
     for (const NodeRef& c : caps) removeCapture(c, false);
     removeConstraining(frame(h)->constrained_by);
@@ -675,6 +681,7 @@ class Tree {
   std::uint64_t next_serial_ = 0;
   std::array<std::uint32_t, 6> next_id_{};
   bool prune_ = false;
+  std::function<void(const FrameT&)> frame_removal_;
 };
 
 }  // namespace wolfpack::tree
