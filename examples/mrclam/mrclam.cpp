@@ -1,12 +1,12 @@
 // mrclam — MRCLAM Dataset 6, each robot: odometry + range-bearing landmark SLAM (issue 12, item 2).
 //
 // Usage: mrclam [--robot 1…5|all] [--map unknown|known|mixed] [--batch] [--seconds S]
-//               [--no-calibration] [--params FILE] [--data DIR] [--verbose]
+//               [--no-calibration] [--params FILE] [--data DIR]
 //   --no-calibration   the range bias b(β) = c₀ + c₂ β² fixed at 0 instead of estimated
-//   --verbose          every processor's data counts (est.health())
 //   --data DIR   the dataset (default WOLFPACK_DATA_DIR/mrclam_dataset6)
 // Prints per robot: keyframes, keyframe ATE RMSE / max against the Vicon ground truth (no
-// alignment), dead reckoning's, the estimated landmarks' RMSE, the solve time, what was not used.
+// alignment), dead reckoning's, the estimated landmarks' RMSE, the solve time, what was not used
+// (sightings of robots and unknown barcodes; every processor's refusals and drops: est.health()).
 #include "mrclam.hpp"
 
 #include "../common/data_dir.hpp"
@@ -31,7 +31,6 @@ int main(int argc, char** argv) try {
   mr::RunOptions o;
   std::vector<int> robots{1, 2, 3, 4, 5};
   std::string dir;
-  bool verbose = false;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     auto value = [&]() -> std::string { return k + 1 < argc ? argv[++k] : std::string(); };
@@ -58,8 +57,6 @@ int main(int argc, char** argv) try {
       dir = value();
     } else if (a == "--no-calibration") {
       o.calibrate = false;
-    } else if (a == "--verbose") {
-      verbose = true;
     } else {
       return usage("unknown argument " + a);
     }
@@ -77,7 +74,7 @@ int main(int argc, char** argv) try {
                 r.solve_ms_max, r.sightings_used, r.sightings_of_robots, r.solves_failed);
     if (r.sightings_unknown_barcode) std::printf("      %zu sightings of barcodes not in Barcodes.dat\n", r.sightings_unknown_barcode);
     if (o.calibrate) std::printf("      range bias b(bearing) = %+.3f %+.3f bearing^2 m\n", r.range_bias[0], r.range_bias[1]);
-    if (verbose) std::printf("%s", r.health.c_str());
+    std::printf("%s", r.health.c_str());  // what each processor did not use, and why
     if (r.solves_failed) status = 1;
   }
   return status;

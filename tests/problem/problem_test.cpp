@@ -197,6 +197,30 @@ TEST_CASE("problem: a keyframe voted inside the odometry buffer splits it there"
   CHECK(r.final_cost < 1e-12);
 }
 
+// Found on MRCLAM (4 breaks of robot 2's chain): a keyframe just after the odometry's origin, with
+// no sample integrated since, closed an empty buffer into a singular factor that was not made.
+TEST_CASE("problem: a keyframe just after the motion origin waits for the data, the chain stays linked") {
+  World w;
+  auto p = hello::params(false);
+  std::get<0>(p.processors).vote.max_time_span = 0.999;
+  std::get<0>(p.processors).time_tolerance = 0.05;
+  std::get<1>(p.processors).min_tracked = 100;  // range-bearing votes at every capture
+  std::get<1>(p.processors).time_tolerance = 0.001;
+  Estimator est(p);
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  for (int k = 1; k <= 10; ++k) est.process<"odom">(at(0.1 * k), World::increment(0.1 * (k - 1), 0.1 * k));
+  REQUIRE(est.tree().numFrames() == 2);  // the odometry's keyframe at 1.0 s: its buffer is now empty
+  const auto obs = w.observe(1.02);
+  REQUIRE(est.process<"rb">(at(1.02), std::span<const RangeBearingObservation>(obs)) == motion::Status::kOk);
+  CHECK(est.tree().numFrames() == 3);
+  for (int k = 11; k <= 12; ++k) est.process<"odom">(at(0.1 * k), World::increment(0.1 * (k - 1), 0.1 * k));
+  CHECK(est.processor<0>().stats().invalid_factors == 0);
+  CHECK(est.tree().factors<Odom2dProcessor::Factor>().size() == 2);  // 0 → 1.0 and 1.0 → 1.02 s
+  CHECK(est.processor<0>().preintegrator().origin() == at(1.02));
+  REQUIRE(est.tree().check().ok());
+  CHECK(est.solve().final_cost < 1e-12);
+}
+
 TEST_CASE("problem: captures that arrive late join the keyframe within tolerance, or are counted late") {
   World w;
   auto p = hello::params(false);

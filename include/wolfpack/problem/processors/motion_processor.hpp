@@ -145,7 +145,10 @@ class MotionProcessor {
       ++stats_.late;
       return;
     }
-    if (t > pre_.last() + timeTolerance()) {  // ahead of our data: split when the data gets there
+    // Ahead of our data — or after the origin with nothing integrated since (closing there made a
+    // factor of an empty buffer, singular, so not made: 4 breaks of robot 2's chain on MRCLAM):
+    // split when the data gets there.
+    if (t > pre_.last() + timeTolerance() || pre_.size() == 0) {
       if (ahead_.full())
         ++stats_.late;
       else
