@@ -2,6 +2,8 @@
 // (mrclam.hpp declares): the program and the tests link it.
 #include "mrclam.hpp"
 
+#include <wolfpack/io/player.hpp>
+
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/plugins/range_bearing/range_bearing_biased.hpp>
 #include <wolfpack/problem/health.hpp>
@@ -17,6 +19,7 @@
 #include <limits>
 #include <span>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace wolfpack::examples::mrclam {
@@ -120,21 +123,17 @@ RunResult run(const io::MrclamDataset& data, const RunOptions& o) {
 
   const Eigen::Matrix2d cov = Eigen::Vector2d(o.sigma_range * o.sigma_range, o.sigma_bearing * o.sigma_bearing).asDiagonal();
   const auto w0 = Clock::now();
-  std::size_t i = 0, j = 0, made = est.keyframesMade();
+  std::size_t made = est.keyframesMade();
   std::vector<RangeBearingObservation> obs;
-  const auto& odo = robot.odometry;
-  const auto& sight = robot.sightings;
-  while (i < odo.size() || j < sight.size()) {
-    const bool take_odo = j >= sight.size() || (i < odo.size() && odo[i].t <= sight[j].t);
-    const TimeStamp t = take_odo ? odo[i].t : sight[j].t;
-    if (t > t_end) break;
-    if (take_odo) {
-      (void)est.process<"odom">(t, Eigen::Vector2d(odo[i].v, odo[i].w));  // refusals: est.health()
-      ++i;
-    } else {
+  io::play([&](const auto& x) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(x)>, io::MrclamOdometry>) {
+      if (x.t > t_end) return false;
+      (void)est.process<"odom">(x.t, Eigen::Vector2d(x.v, x.w));  // refusals: est.health()
+    } else {  // one image's sightings
+      if (x.front().t > t_end) return false;
       obs.clear();
-      for (; j < sight.size() && sight[j].t == t; ++j) {
-        const auto subject = data.subjectOf(sight[j].barcode);
+      for (const io::MrclamSighting& s : x) {
+        const auto subject = data.subjectOf(s.barcode);
         if (!subject) {
           ++r.sightings_unknown_barcode;
           continue;
@@ -143,10 +142,10 @@ RunResult run(const io::MrclamDataset& data, const RunOptions& o) {
           ++r.sightings_of_robots;
           continue;
         }
-        obs.push_back({.id = *subject, .range = sight[j].range, .bearing = sight[j].bearing, .covariance = cov});
+        obs.push_back({.id = *subject, .range = s.range, .bearing = s.bearing, .covariance = cov});
       }
       r.sightings_used += obs.size();
-      if (!obs.empty()) (void)est.process<"rb">(t, std::span<const RangeBearingObservation>(obs));
+      if (!obs.empty()) (void)est.process<"rb">(x.front().t, std::span<const RangeBearingObservation>(obs));
     }
     // Online: a solve per keyframe. Batch: the whole graph is kept, and solved every
     // batch_solve_every keyframes so that each new keyframe and landmark starts from a corrected
@@ -155,7 +154,8 @@ RunResult run(const io::MrclamDataset& data, const RunOptions& o) {
       made = est.keyframesMade();
       solve();
     }
-  }
+    return true;
+  }, robot.odometry, io::groups(robot.sightings));
   solve();
   r.seconds_total = std::chrono::duration<double>(Clock::now() - w0).count();
   for (const auto& [ns, h] : est.tree().trajectory()) keep(*est.tree().frame(h));
@@ -171,7 +171,7 @@ RunResult run(const io::MrclamDataset& data, const RunOptions& o) {
   // Errors at the keyframes, against the Vicon poses (no alignment: the start is the truth's).
   std::vector<TimeStamp> stamps;
   for (const auto& [ns, x] : r.trajectory) stamps.push_back(TimeStamp::fromNanoseconds(ns));
-  const std::vector<Eigen::Vector3d> dr = deadReckoning(odo, *start, stamps);
+  const std::vector<Eigen::Vector3d> dr = deadReckoning(robot.odometry, *start, stamps);
   double se = 0, se_dr = 0;
   std::size_t n = 0;
   for (std::size_t k = 0; k < stamps.size(); ++k) {

@@ -7,6 +7,7 @@
 #include <wolfpack/io/euroc.hpp>
 #include <wolfpack/io/g2o.hpp>
 #include <wolfpack/io/mrclam.hpp>
+#include <wolfpack/io/player.hpp>
 #include <wolfpack/io/victoria_park.hpp>
 #include <wolfpack/io/position_fixes.hpp>
 #include <wolfpack/io/tum.hpp>
@@ -15,7 +16,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <span>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace io_docs {
@@ -131,4 +134,20 @@ TEST_CASE("doc snippet: io/victoria_park.hpp", "[io][docs]") {
   for (const io::VpOdometry& o : vp.odometry) use(o.from, o.to, o.delta, o.covariance);
   // doc-snippet-end
   CHECK(driven > 100.0);
+}
+
+TEST_CASE("doc snippet: io/player.hpp", "[io][docs]") {
+  io::MrclamRobot robot;
+  robot.odometry = {{TimeStamp::fromSeconds(1.0), 0.1, 0.0}, {TimeStamp::fromSeconds(2.0), 0.2, 0.0}};
+  robot.sightings = {{TimeStamp::fromSeconds(1.5), 63, 2.0, 0.1}, {TimeStamp::fromSeconds(1.5), 81, 3.0, -0.1}};
+  std::vector<std::string> seen;
+  auto odometry = [&](const io::MrclamOdometry& o) { seen.push_back("odometry " + std::to_string(o.v)); };
+  auto image = [&](std::span<const io::MrclamSighting> s) { seen.push_back("image of " + std::to_string(s.size())); };
+  // doc-snippet: include/wolfpack/io/player.hpp
+  io::play([&](const auto& x) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(x)>, io::MrclamOdometry>) odometry(x);
+    else image(x);                                   // std::span<const io::MrclamSighting>
+  }, robot.odometry, io::groups(robot.sightings));
+  // doc-snippet-end
+  CHECK(seen == std::vector<std::string>{"odometry 0.100000", "image of 2", "odometry 0.200000"});
 }
