@@ -171,6 +171,7 @@ TEST_CASE("problem json: values other than the defaults reach every struct") {
   odom["vote"]["max_distance"] = 2.0;
   odom["loss"] = {{"type", "huber"}, {"scale", 0.5}};
   doc["sensors"]["rb"]["processors"]["range_bearing"]["min_tracked"] = 3;
+  doc["sensors"]["rb"]["processors"]["range_bearing"]["keyframes"] = "own";
   doc["sensors"]["rb"]["processors"]["range_bearing"]["loss"]["type"] = "soft_l1";
   doc["sensors"]["fix"]["processors"]["absolute_pose"]["vote"] = {{"enabled", true}, {"max_time_span", 2.0}};
   doc["sensors"]["fix"]["processors"]["absolute_pose"]["max_norm"] = 5e3;
@@ -189,6 +190,7 @@ TEST_CASE("problem json: values other than the defaults reach every struct") {
   CHECK(o.loss.kind == tree::Loss::Kind::kHuber);
   CHECK(o.loss.scale == 0.5);
   CHECK(std::get<1>(p.processors).min_tracked == 3);
+  CHECK(std::get<1>(p.processors).keyframes == TrackerKeyframes::kOwn);
   CHECK(std::get<1>(p.processors).loss.kind == tree::Loss::Kind::kSoftLOne);
   CHECK(std::get<2>(p.processors).vote.enabled);
   CHECK(std::get<2>(p.processors).vote.max_time_span == 2.0);

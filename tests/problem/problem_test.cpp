@@ -204,7 +204,7 @@ TEST_CASE("problem: a keyframe just after the motion origin waits for the data, 
   auto p = hello::params(false);
   std::get<0>(p.processors).vote.max_time_span = 0.999;
   std::get<0>(p.processors).time_tolerance = 0.05;
-  std::get<1>(p.processors).min_tracked = 100;  // range-bearing votes at every capture
+  std::get<1>(p.processors).keyframes = TrackerKeyframes::kOwn;  // a keyframe at every capture
   std::get<1>(p.processors).time_tolerance = 0.001;
   Estimator est(p);
   est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());

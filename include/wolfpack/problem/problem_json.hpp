@@ -40,7 +40,7 @@
 //                Imu             {"acc_noise", "gyro_noise", "acc_drift", "gyro_drift", "acc_range", "gyro_range", "gravity": [3],
 //                                 "R_b_s": [[3], [3], [3]]}
 //     AbsoluteProcessor  {"time_tolerance", "vote": <vote>, "loss": <loss>, "max_lead", "max_norm"}
-//     LandmarkTracker    {"time_tolerance", "min_tracked", "max_time_span", "loss": <loss>}
+//     LandmarkTracker    {"time_tolerance", "keyframes": "join" | "own", "min_tracked", "max_time_span", "loss": <loss>}
 //     FeatureTracker     {"time_tolerance", "min_tracks", "max_time_span", "max_new_features", "loss": <loss>}
 //     LoopCloser         {"time_tolerance", "min_keyframes_apart", "min_similarity", "max_distance",
 //                         "loss": <loss>}
@@ -142,6 +142,11 @@ template <>
 struct EnumNames<OldestPolicy> {
   static constexpr std::array<std::pair<std::string_view, OldestPolicy>, 3> kNames{
       {{"fix", OldestPolicy::kFix}, {"prior", OldestPolicy::kPrior}, {"marginalize", OldestPolicy::kMarginalize}}};
+};
+template <>
+struct EnumNames<TrackerKeyframes> {
+  static constexpr std::array<std::pair<std::string_view, TrackerKeyframes>, 2> kNames{
+      {{"join", TrackerKeyframes::kJoin}, {"own", TrackerKeyframes::kOwn}}};
 };
 template <>
 struct EnumNames<MotionHold> {
@@ -458,6 +463,7 @@ void readParams(params::Reader& r, P& p) {
 /// LandmarkTracker<…>::Params.
 template <detail::json::TrackerParamsShape P>
 void readParams(params::Reader& r, P& p) {
+  if constexpr (requires { p.keyframes; }) p.keyframes = r.optional("keyframes", p.keyframes);
   p.min_tracked = r.optional("min_tracked", p.min_tracked);
   p.max_time_span = r.optional("max_time_span", p.max_time_span, params::nonNegative());
   detail::json::readTimingAndLoss(r, p);

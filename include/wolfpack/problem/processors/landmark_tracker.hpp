@@ -8,8 +8,9 @@
 // broadcasts later within min(own, other) tolerance — it makes a capture, one feature and one
 // factor per observation, creating and initializing (from the frame and sensor estimates) the
 // landmarks not in the map yet.
-// Keyframe vote: when fewer than `min_tracked` observations match known landmarks, or the last
-// keyframe is older than `max_time_span` (each 0 = off).
+// Keyframe vote (Params::keyframes = kJoin): when fewer than `min_tracked` observations match known
+// landmarks, or the last keyframe is older than `max_time_span` (each 0 = off); with kOwn
+// every capture without a keyframe within tolerance gets one at its stamp.
 // The plugin's Policy provides:
 //   using Observation; using Landmark; using Factor;
 //   static int id(const Observation&);  static int id(const Landmark&);
@@ -40,12 +41,19 @@
 #include <algorithm>
 #include <concepts>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <unordered_map>
 #include <vector>
 
 namespace wolfpack {
+
+/// Where a tracker's capture goes (LandmarkTracker::Params::keyframes): the keyframe within
+/// time_tolerance of it, or, when there is none, one it votes for by min_tracked / max_time_span, or
+/// one it waits for (kJoin); or always a keyframe at its own stamp (kOwn: no observation moved in
+/// time, whatever the other sensors' rates).
+enum class TrackerKeyframes : std::uint8_t { kJoin, kOwn };
 
 /// What LandmarkTracker needs of its Policy (the list at the top of this file, checked).
 template <class P>
@@ -84,8 +92,9 @@ class LandmarkTracker {
 
   struct Params {
     double time_tolerance = 0.005;  // [s]
-    std::size_t min_tracked = 0;    // vote when fewer observations match known landmarks (0: off)
-    double max_time_span = 0.0;     // [s] vote when the last keyframe is older (0: off)
+    TrackerKeyframes keyframes = TrackerKeyframes::kJoin;
+    std::size_t min_tracked = 0;    // kJoin: vote when fewer observations match known landmarks (0: off)
+    double max_time_span = 0.0;     // [s] kJoin: vote when the last keyframe is older (0: off)
     tree::Loss loss{};
   };
   static constexpr std::size_t kMaxPending = 16;
@@ -153,6 +162,7 @@ class LandmarkTracker {
 
   template <class Ctx>
   bool wantsKeyframe(Ctx& ctx, TimeStamp t, std::span<const Observation> obs) {
+    if (params_.keyframes == TrackerKeyframes::kOwn) return true;
     if (params_.max_time_span > 0) {
       const auto* last = ctx.tree().frame(ctx.tree().lastFrame());
       if (!last || (t - last->t).seconds() >= params_.max_time_span) return true;
