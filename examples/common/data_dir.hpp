@@ -1,6 +1,6 @@
 // examples/common/data_dir.hpp — where the examples find ../shared/data: the WOLFPACK_DATA_DIR
 // environment variable, else the folder CMake baked in (WOLFPACK_DATA_DIR), else ../shared/data.
-// The tests' own copy of this rule is tests/support/data.hpp (it also skips when the data is missing).
+// The tests use it too (tests/support/data.hpp, which also skips a test when the data is missing).
 #pragma once
 
 #include <cstdlib>

@@ -6,6 +6,8 @@
 // fails before the tests when ../shared/data is missing.
 #pragma once
 
+#include "../../examples/common/data_dir.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -13,14 +15,8 @@
 
 namespace wolfpack::test {
 
-inline std::string dataDir() {
-  if (const char* env = std::getenv("WOLFPACK_DATA_DIR"); env && *env) return env;
-#ifdef WOLFPACK_DATA_DIR
-  return WOLFPACK_DATA_DIR;
-#else
-  return "../shared/data";
-#endif
-}
+/// The examples' rule (examples/common/data_dir.hpp): the environment, else CMake's, else ../shared/data.
+inline std::string dataDir() { return examples::dataDir(); }
 
 inline std::string dataPath(const std::string& relative) {
   const std::string path = dataDir() + "/" + relative;
