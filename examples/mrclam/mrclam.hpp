@@ -3,8 +3,8 @@
 // forward, its camera's range-bearing sightings of the 15 barcoded landmarks (sightings of the other
 // robots are not landmarks here, and are counted), a Huber loss, and three maps: unknown (SLAM),
 // known (Landmark_Groundtruth.dat with its σ as priors) and mixed (the even subjects known).
-// Online: a marginalizing sliding window, one solve per keyframe; batch: every keyframe kept, one
-// solve at the end.
+// Online: a marginalizing sliding window, one solve per keyframe; batch: every keyframe kept, the
+// growing graph solved every batch_solve_every keyframes and once more at the end.
 //
 // Declarations only: mrclam_estimator.cpp instantiates the Estimator once; the program and the tests
 // link it (target mrclam_estimator).
