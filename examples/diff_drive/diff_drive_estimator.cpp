@@ -2,6 +2,8 @@
 // instantiates the Estimator (diff_drive.hpp declares).
 #include "diff_drive.hpp"
 
+#include "../common/error_stats.hpp"
+
 #include <wolfpack/plugins/gnss/planar_fix.hpp>
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/problem/health.hpp>
@@ -118,18 +120,15 @@ RunResult run(const Truth& truth, const RunOptions& o) {
   Eigen::MatrixXd P;
   if (!o.fix_calibration && est.backend().covariance(est.tree(), Estimator::TreeT::sensorRef(0), 0, P))
     r.calib_sigma = P.diagonal().cwiseSqrt();
-  double se = 0, sh = 0;
-  std::size_t n = 0;
+  ErrorStats position, heading;
   for (const auto& [ns, e] : estimate_at) {
     const Eigen::Vector3d& gt = truth_at.at(ns);
-    const double err = (e.head<2>() - gt.head<2>()).norm();
-    se += err * err;
-    sh += std::pow(std::remainder(e.z() - gt.z(), 2 * kPi), 2);
-    r.position_max = std::max(r.position_max, err);
-    ++n;
+    position.add((e.head<2>() - gt.head<2>()).norm());
+    heading.add(std::abs(std::remainder(e.z() - gt.z(), 2 * kPi)));
   }
-  r.position_rmse = std::sqrt(se / static_cast<double>(n));
-  r.heading_rmse = std::sqrt(sh / static_cast<double>(n));
+  r.position_rmse = position.rmse();
+  r.position_max = position.max;
+  r.heading_rmse = heading.rmse();
   r.dr_final_error = (dr.head<2>() - x.head<2>()).norm();
   r.health = describe(est.health());
   return r;

@@ -2,6 +2,8 @@
 // (mrclam.hpp declares): the program and the tests link it.
 #include "mrclam.hpp"
 
+#include "../common/error_stats.hpp"
+
 #include <wolfpack/io/player.hpp>
 
 #include <wolfpack/plugins/odometry/odometry.hpp>
@@ -60,12 +62,6 @@ std::vector<Eigen::Vector3d> deadReckoning(const std::vector<io::MrclamOdometry>
     out.push_back(at);
   }
   return out;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
-  return v[v.size() / 2];
 }
 
 }  // namespace
@@ -163,7 +159,7 @@ RunResult run(const io::MrclamDataset& data, const RunOptions& o) {
     landmarks[n.data.id] = n.blocks.state.template get<key::P>().coeffs();
   });
   r.keyframes = est.keyframesMade();
-  r.solve_ms_median = median(solve_ms);
+  r.solve_ms_median = examples::percentile(solve_ms, 0.5);
   r.solve_ms_max = solve_ms.empty() ? 0 : *std::max_element(solve_ms.begin(), solve_ms.end());
   r.health = describe(est.health());
   r.range_bias = est.tree().sensor<1>().blocks.state.get<key::Intrinsics<2>>().coeffs();
@@ -172,30 +168,23 @@ RunResult run(const io::MrclamDataset& data, const RunOptions& o) {
   std::vector<TimeStamp> stamps;
   for (const auto& [ns, x] : r.trajectory) stamps.push_back(TimeStamp::fromNanoseconds(ns));
   const std::vector<Eigen::Vector3d> dr = deadReckoning(robot.odometry, *start, stamps);
-  double se = 0, se_dr = 0;
-  std::size_t n = 0;
+  ErrorStats ate, ate_dr, lm;
   for (std::size_t k = 0; k < stamps.size(); ++k) {
     const auto gt = io::groundTruthAt(robot.groundtruth, stamps[k]);
     if (!gt) continue;
-    const double e = (r.trajectory[stamps[k].ns()].head<2>() - gt->head<2>()).norm();
-    const double e_dr = (dr[k].head<2>() - gt->head<2>()).norm();
-    se += e * e;
-    se_dr += e_dr * e_dr;
-    r.ate_max = std::max(r.ate_max, e);
-    r.dr_max = std::max(r.dr_max, e_dr);
-    ++n;
+    ate.add((r.trajectory[stamps[k].ns()].head<2>() - gt->head<2>()).norm());
+    ate_dr.add((dr[k].head<2>() - gt->head<2>()).norm());
   }
-  r.ate_rmse = n ? std::sqrt(se / static_cast<double>(n)) : 0;
-  r.dr_rmse = n ? std::sqrt(se_dr / static_cast<double>(n)) : 0;
-  double sl = 0;
+  r.ate_rmse = ate.rmse();
+  r.ate_max = ate.max;
+  r.dr_rmse = ate_dr.rmse();
+  r.dr_max = ate_dr.max;
   for (const auto& [id, p] : landmarks) {
     if (known(id)) continue;
-    const io::MrclamLandmark* truth = data.landmark(id);
-    if (!truth) continue;
-    sl += (p - truth->p).squaredNorm();
-    ++r.landmarks_estimated;
+    if (const io::MrclamLandmark* truth = data.landmark(id)) lm.add((p - truth->p).norm());
   }
-  r.landmark_rmse = r.landmarks_estimated ? std::sqrt(sl / static_cast<double>(r.landmarks_estimated)) : 0;
+  r.landmarks_estimated = lm.n;
+  r.landmark_rmse = lm.rmse();
   return r;
 }
 

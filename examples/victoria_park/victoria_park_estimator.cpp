@@ -2,6 +2,8 @@
 // Park Estimator (victoria_park.hpp declares).
 #include "victoria_park.hpp"
 
+#include "../common/error_stats.hpp"
+
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/plugins/range_bearing/range_bearing_processor.hpp>
 #include <wolfpack/problem/health.hpp>
@@ -72,11 +74,9 @@ RunResult run(const io::VictoriaPark& data, const RunOptions& o) {
   r.landmarks = est.processorOf<"lm">().landmarksCreated();
   r.final_chi2 = 2.0 * last.final_cost;
   r.final_residuals = static_cast<double>(last.residuals);
-  if (!solve_ms.empty()) {
-    std::sort(solve_ms.begin(), solve_ms.end());
-    r.solve_ms_median = solve_ms[solve_ms.size() / 2];
-    r.solve_ms_max = solve_ms.back();
-  }
+  const Quantiles q = quantiles(solve_ms);
+  r.solve_ms_median = q.median;
+  r.solve_ms_max = q.max;
   for (std::size_t k = 0; k + 1 < poses; ++k) r.odometry_length += data.odometry[k].delta.head<2>().norm();
   r.health = describe(est.health());
   if (!o.dot.empty()) {
