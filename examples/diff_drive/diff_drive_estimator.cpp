@@ -4,6 +4,8 @@
 
 #include "../common/error_stats.hpp"
 
+#include <wolfpack/motion/models/diffdrive.hpp>
+#include <wolfpack/motion/models/planar.hpp>
 #include <wolfpack/plugins/gnss/planar_fix.hpp>
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/problem/health.hpp>
@@ -34,24 +36,11 @@ Eigen::Vector2d twist(double t) {
   return {v, w};
 }
 
-// x ⊕ arc(s, θ): the exact pose after a constant-curvature step.
+// x ⊕ arc(s, θ): the exact pose after a constant-curvature step, (x, y, θ).
 Eigen::Vector3d advance(const Eigen::Vector3d& x, double s, double th) {
-  Eigen::Vector3d y = x;
-  if (std::abs(th) < 1e-9) {
-    y.x() += s * std::cos(x.z());
-    y.y() += s * std::sin(x.z());
-  } else {
-    const double rho = s / th;
-    y.x() += rho * (std::sin(x.z() + th) - std::sin(x.z()));
-    y.y() += rho * (std::cos(x.z()) - std::cos(x.z() + th));
-  }
-  y.z() += th;
-  return y;
-}
-
-// (s, θ) of wheel increments u = (Δφ_L, Δφ_R) with calibration c.
-Eigen::Vector2d odometry(const Eigen::Vector2d& u, const Eigen::Vector3d& c) {
-  return {0.5 * (c[1] * u[1] + c[0] * u[0]), (c[1] * u[1] - c[0] * u[0]) / c[2]};
+  using K = motion::PlanarKinematics<double>;
+  const motion::Pose2<double> y = K::compose(motion::Pose2<double>(x.head<2>(), lie::SO2d(x.z())), K::arc(s, th));
+  return {y.p.x(), y.p.y(), x.z() + th};  // the heading unwrapped, as the truth's
 }
 
 }  // namespace
@@ -95,7 +84,7 @@ RunResult run(const Truth& truth, const RunOptions& o) {
       const Eigen::Vector2d phi((s - 0.5 * th * truth.calib[2]) / truth.calib[0], (s + 0.5 * th * truth.calib[2]) / truth.calib[1]);
       x = advance(x, s, th);
       for (int w = 0; w < 2; ++w) u[w] = phi[w] + std::sqrt(o.wheel_noise * std::abs(phi[w])) * n01(rng);
-      const Eigen::Vector2d st = odometry(u, r.calib_start);
+      const Eigen::Vector2d st = motion::DiffDrive<double>().calibrate(u, r.calib_start);  // (s, θ) with the guess
       dr = advance(dr, st[0], st[1]);
     }
     truth_at[t.ns()] = x;

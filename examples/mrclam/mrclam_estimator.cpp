@@ -5,6 +5,7 @@
 #include "../common/error_stats.hpp"
 
 #include <wolfpack/io/player.hpp>
+#include <wolfpack/motion/models/planar.hpp>
 
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/plugins/range_bearing/range_bearing_biased.hpp>
@@ -37,19 +38,10 @@ using Clock = std::chrono::steady_clock;
 // first command: the pose at each of `stamps` (sorted).
 std::vector<Eigen::Vector3d> deadReckoning(const std::vector<io::MrclamOdometry>& odo, const Eigen::Vector3d& start,
                                            const std::vector<TimeStamp>& stamps) {
+  using K = motion::PlanarKinematics<double>;
+  auto advance = [](motion::Pose2<double>& x, double v, double w, double dt) { x = K::compose(x, K::arc(v * dt, w * dt)); };
   std::vector<Eigen::Vector3d> out;
-  Eigen::Vector3d x = start;
-  auto advance = [](Eigen::Vector3d& p, double v, double w, double dt) {
-    const double dth = w * dt;
-    if (std::abs(dth) < 1e-9) {
-      p.x() += v * dt * std::cos(p.z());
-      p.y() += v * dt * std::sin(p.z());
-    } else {
-      p.x() += v / w * (std::sin(p.z() + dth) - std::sin(p.z()));
-      p.y() += v / w * (std::cos(p.z()) - std::cos(p.z() + dth));
-    }
-    p.z() += dth;
-  };
+  motion::Pose2<double> x(start.head<2>(), lie::SO2d(start.z()));
   std::size_t k = 0;
   TimeStamp now = odo.front().t;
   for (const TimeStamp t : stamps) {
@@ -57,9 +49,9 @@ std::vector<Eigen::Vector3d> deadReckoning(const std::vector<io::MrclamOdometry>
       advance(x, odo[k].v, odo[k].w, (odo[k + 1].t - now).seconds());
       now = odo[++k].t;
     }
-    Eigen::Vector3d at = x;
+    motion::Pose2<double> at = x;
     if (t > now) advance(at, odo[k].v, odo[k].w, (t - now).seconds());  // inside command k's interval
-    out.push_back(at);
+    out.emplace_back(at.p.x(), at.p.y(), at.R.angle());
   }
   return out;
 }

@@ -102,36 +102,6 @@ class MotionProcessor {
     return integrateSample(ctx, t, u);
   }
 
-  template <class Ctx>
-  motion::Status integrateSample(Ctx& ctx, TimeStamp t, const Data& u) {
-    if (origin_frame_.null()) [[unlikely]] {
-      const auto f = ctx.tree().frameAtOrBefore(t);
-      if (!f) return refuse(motion::Status::kNotStarted);
-      startAt(ctx, ctx.ref(f), ctx.tree().frame(f)->t);
-    }
-    if (pre_.size() == 0 && t == pre_.origin()) {  // the datum at the origin carries no motion
-      ++stats_.processed;
-      return motion::Status::kOk;
-    }
-    const motion::Status s = pre_.integrate(t, u);
-    if (s == motion::Status::kGap) [[unlikely]] {
-      restartAfterGap(ctx, t);
-      return refuse(s);
-    }
-    if (s != motion::Status::kOk) return refuse(s);
-    ++stats_.processed;
-    ahead_.takeThrough(pre_.last(), [&](const auto& e) {
-      if (ctx.tree().exists(e.value)) closeAt(ctx, e.value, e.t);
-    });
-    if (vote()) {
-      ++stats_.keyframes_voted;
-      // Never within reach of the origin: a time_tolerance longer than the buffer's span reused the
-      // origin keyframe, closed nothing, and the full buffer then refused the sensor for good.
-      const auto kf = ctx.createKeyframe(t, std::min(timeTolerance(), (t - pre_.origin()) / 2));
-      if (kf) closeAt(ctx, ctx.ref(kf), ctx.tree().frame(kf)->t);
-    }
-    return motion::Status::kOk;
-  }
 
   template <class Ctx>
   void keyframeCreated(Ctx& ctx, tree::NodeRef frame, TimeStamp t, Duration other_tolerance) {
@@ -192,6 +162,40 @@ class MotionProcessor {
     }
   }
 
+
+ private:
+  // MotionHold::kBackward: u over (t_prev, t], the pre-integrator's own convention.
+  template <class Ctx>
+  motion::Status integrateSample(Ctx& ctx, TimeStamp t, const Data& u) {
+    if (origin_frame_.null()) [[unlikely]] {
+      const auto f = ctx.tree().frameAtOrBefore(t);
+      if (!f) return refuse(motion::Status::kNotStarted);
+      startAt(ctx, ctx.ref(f), ctx.tree().frame(f)->t);
+    }
+    if (pre_.size() == 0 && t == pre_.origin()) {  // the datum at the origin carries no motion
+      ++stats_.processed;
+      return motion::Status::kOk;
+    }
+    const motion::Status s = pre_.integrate(t, u);
+    if (s == motion::Status::kGap) [[unlikely]] {
+      restartAfterGap(ctx, t);
+      return refuse(s);
+    }
+    if (s != motion::Status::kOk) return refuse(s);
+    ++stats_.processed;
+    ahead_.takeThrough(pre_.last(), [&](const auto& e) {
+      if (ctx.tree().exists(e.value)) closeAt(ctx, e.value, e.t);
+    });
+    if (vote()) {
+      ++stats_.keyframes_voted;
+      // Never within reach of the origin: a time_tolerance longer than the buffer's span reused the
+      // origin keyframe, closed nothing, and the full buffer then refused the sensor for good.
+      const auto kf = ctx.createKeyframe(t, std::min(timeTolerance(), (t - pre_.origin()) / 2));
+      if (kf) closeAt(ctx, ctx.ref(kf), ctx.tree().frame(kf)->t);
+    }
+    return motion::Status::kOk;
+  }
+
   // MotionHold::kForward: u_k holds over (t_k, t_k+1] (a command until the next one, as MRCLAM logs
   // them): sample k integrates u_k−1 up to t_k, then u_k waits for the next stamp. A refused sample
   // (non-finite, out of order, duplicate) leaves the held one in place.
@@ -209,7 +213,6 @@ class MotionProcessor {
     return s;
   }
 
- private:
 
   motion::Status refuse(motion::Status s) {
     ++stats_.refused;

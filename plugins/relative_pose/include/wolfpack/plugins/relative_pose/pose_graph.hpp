@@ -51,7 +51,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
-#include <deque>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -115,14 +114,24 @@ Pose<Space> poseOf(const Eigen::VectorXd& v) {
   }
 }
 
+// The pose as lie's SE(d), for its ∘ and ⁻¹.
+template <class Space>
+auto asSE(const Pose<Space>& x) {
+  if constexpr (Space::kDim == 2) return lie::SE2d(x.p.coeffs(), x.R);
+  else return lie::SE3d(x.p.coeffs(), x.R);
+}
+template <class Space, class SE>
+Pose<Space> fromSE(const SE& T) {
+  if constexpr (Space::kDim == 2) return {KeyGroup<key::P, Space>(T.translation()), T.so2()};
+  else return {KeyGroup<key::P, Space>(T.translation()), T.so3()};
+}
 template <class Space>
 Pose<Space> compose(const Pose<Space>& a, const Pose<Space>& b) {
-  return {KeyGroup<key::P, Space>(a.p.coeffs() + a.R.act(b.p.coeffs())), a.R.compose(b.R)};
+  return fromSE<Space>(asSE(a).compose(asSE(b)));
 }
 template <class Space>
 Pose<Space> inverse(const Pose<Space>& a) {
-  const auto Rt = a.R.inverse();
-  return {KeyGroup<key::P, Space>(-Rt.act(a.p.coeffs())), Rt};
+  return fromSE<Space>(asSE(a).inverse());
 }
 
 // Breadth-first order from vertex 0 over the undirected edges: (vertex, edge that reached it).
