@@ -90,7 +90,9 @@ endfunction()
 # The paper's applications on real data and in simulation (issue 12). Each README holds its numbers.
 if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
   # g2o pose graphs to SE-Sync's certified optimum: the 2D and 3D solves in one TU.
-  wolfpack_add_application(pose_graph ESTIMATOR pose_graph_run LIBS wolfpack::ceres wolfpack::plugin_relative_pose)
+  wolfpack_add_application(pose_graph ESTIMATOR pose_graph_run
+                           LIBS wolfpack::ceres wolfpack::plugin_relative_pose wolfpack::plugin_odometry)
+  target_sources(pose_graph_run PRIVATE pose_graph/pose_graph_online.cpp)  # the online replay, its own TU
   # MRCLAM Dataset 6: planar landmark SLAM, the range bias self-calibrated.
   wolfpack_add_application(mrclam ESTIMATOR mrclam_estimator
                            LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_odometry wolfpack::plugin_range_bearing)

@@ -202,4 +202,5 @@ WOLFPACK_FW_MOTION_ENTRY(wolfpack_fw_motion_odom2d, wolfpack::motion::Odom2d)
 WOLFPACK_FW_MOTION_ENTRY(wolfpack_fw_motion_odom2d_twist, wolfpack::motion::Odom2dTwist)
 WOLFPACK_FW_MOTION_ENTRY(wolfpack_fw_motion_odom3d, wolfpack::motion::Odom3d)
 WOLFPACK_FW_MOTION_ENTRY(wolfpack_fw_motion_diffdrive, wolfpack::motion::DiffDrive)
+WOLFPACK_FW_MOTION_ENTRY(wolfpack_fw_motion_odom3d_cov, wolfpack::motion::Odom3dWithCovariance)
 #endif

@@ -7,6 +7,10 @@
 //   --repair                       repair information matrices that are not positive definite (counted)
 //   --out FILE                     write the solved graph (one input file only)
 //   --data DIR                     the datasets folder (default WOLFPACK_DATA_DIR, ../shared/data)
+//   --online                       replay each graph as a stream instead (odometry edges as motion,
+//                                  the others as loop closures at their time), then compare its g2o χ²
+//                                  with the batch optimum's; default files intel and parking-garage
+//   --solve-every N                online: keyframes between two solves (default 10)
 // Prints per file: vertices, edges, the initial and final SE-Sync cost, SE-Sync's f* where published
 // (and the relative gap), g2o's χ², iterations and times. Exit 1 if a file cannot be read or a solve fails.
 #include "pose_graph_run.hpp"
@@ -26,9 +30,33 @@ namespace pg = wolfpack::examples::pose_graph;
 
 namespace {
 
+int runOnline(const std::vector<std::string>& files, const pg::OnlineOptions& o) {
+  std::printf("%-20s %2s %6s %6s %6s %8s %6s %12s %12s %9s %8s %8s %8s\n", "file", "d", "poses", "edges", "loops",
+              "closures", "solves", "chi2 online", "chi2 batch", "gap", "online s", "last s", "batch s");
+  int status = 0;
+  for (const std::string& f : files) {
+    const std::string name = f.substr(f.find_last_of('/') + 1);
+    try {
+      const pg::OnlineResult r = pg::runOnline(f, o);
+      std::printf("%-20s %2d %6zu %6zu %6zu %8zu %6zu %12.6g %12.6g %+9.1e %8.3f %8.3f %8.3f\n", name.c_str(), r.dim,
+                  r.vertices, r.edges, r.loop_data, r.closures, r.solves, r.final_chi2, r.batch_chi2,
+                  (r.final_chi2 - r.batch_chi2) / r.batch_chi2, r.stream_seconds, r.last_solve_seconds, r.batch_seconds);
+      if (r.closures != r.loop_data) std::printf("%s", r.health.c_str());  // where the missing closures went
+      if (!r.solved) {
+        std::printf("  the last solve failed\n");
+        status = 1;
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "pose_graph: %s\n", e.what());
+      status = 1;
+    }
+  }
+  return status;
+}
+
 int usage(const std::string& why) {
   std::fprintf(stderr, "pose_graph: %s\nusage: pose_graph [--init chordal|odometry|file] [--objective isotropic|information] "
-                       "[--repair] [--out FILE] [--data DIR] [FILE.g2o ...]\n", why.c_str());
+                       "[--repair] [--out FILE] [--data DIR] [--online [--solve-every N]] [FILE.g2o ...]\n", why.c_str());
   return 2;
 }
 
@@ -38,6 +66,8 @@ int main(int argc, char** argv) {
   pg::RunOptions o;
   std::vector<std::string> files;
   std::string data;
+  bool online = false;
+  pg::OnlineOptions online_options;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     auto value = [&]() -> std::string { return k + 1 < argc ? argv[++k] : std::string(); };
@@ -56,6 +86,14 @@ int main(int argc, char** argv) {
       o.repair_information = true;
     } else if (a == "--out") {
       o.out = value();
+    } else if (a == "--online") {
+      online = true;
+    } else if (a == "--solve-every") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (v.empty() || *end != '\0' || n < 1) return usage("--solve-every takes a whole number >= 1, got \"" + v + "\"");
+      online_options.solve_every = static_cast<std::size_t>(n);
     } else if (a == "--data") {
       data = value();
     } else if (!a.empty() && a[0] == '-') {
@@ -64,9 +102,15 @@ int main(int argc, char** argv) {
       files.push_back(a);
     }
   }
+  const std::string dir = (data.empty() ? wolfpack::examples::dataDir() : data) + "/posegraphs/";
+  if (online) {
+    if (files.empty())
+      for (const char* f : {"intel.g2o", "parking-garage.g2o"}) files.push_back(dir + f);
+    return runOnline(files, online_options);
+  }
   if (files.empty())
     for (const char* f : {"intel.g2o", "MIT.g2o", "manhattan.g2o", "parking-garage.g2o", "sphere2500.g2o"})
-      files.push_back((data.empty() ? wolfpack::examples::dataDir() : data) + "/posegraphs/" + f);
+      files.push_back(dir + f);
   if (!o.out.empty() && files.size() != 1) return usage("--out needs exactly one input file");
 
   std::printf("%-20s %2s %6s %6s %12s %12s %10s %9s %12s %5s %8s %8s\n", "file", "d", "poses", "edges", "f(init)",

@@ -40,6 +40,32 @@ struct RunResult {
   std::string brief;
 };
 
+/// The graph replayed as a stream (issue 12, item 5): odometry edges as motion samples with their
+/// covariance, the other edges as loop data at their newer vertex's time, one keyframe per vertex.
+struct OnlineOptions {
+  std::size_t solve_every = 10;  // keyframes between two solves (the last one is always solved)
+  ceres_backend::BackendParams backend = online();
+  ceres_backend::BackendParams final_backend = RunOptions::defaultBackend();
+  static ceres_backend::BackendParams online() {
+    ceres_backend::BackendParams p;
+    p.max_iterations = 10;  // warm started: each solve refines the last one's estimate
+    return p;
+  }
+};
+
+struct OnlineResult {
+  int dim = 0;
+  std::size_t vertices = 0, edges = 0, keyframes = 0, loop_data = 0, closures = 0, solves = 0;
+  double final_chi2 = 0;   // g2o's χ² of the online estimate after its last solve
+  double batch_chi2 = 0;   // g2o's χ² of the batch optimum (chordal start, Objective::kInformation)
+  double stream_seconds = 0, last_solve_seconds = 0, batch_seconds = 0;
+  bool solved = false;
+  std::string health;      // the Problem's health summary (every datum by status)
+};
+
+/// Reads one file and runs it online, then batch for comparison; errors as run().
+OnlineResult runOnline(const std::string& g2o_path, const OnlineOptions& options = {});
+
 /// Reads, initializes and solves one file; io::ReadError / std::invalid_argument name what is wrong.
 RunResult run(const std::string& g2o_path, const RunOptions& options = {});
 

@@ -115,3 +115,23 @@ TEST_CASE("pose graph: the solved graph is written as g2o and reads back at the 
   CHECK(again.initial_isotropic == Approx(r.final_isotropic).epsilon(1e-12));
   CHECK(again.final_isotropic <= again.initial_isotropic * (1 + 1e-12));
 }
+
+TEST_CASE("pose graph online: intel and garage streamed, loop closures at their time, end at the batch optimum",
+          "[pose_graph][real-data][online]") {
+  // Issue 12, item 5: within 1 % of the batch optimum's g2o χ². Measured: both to ~1e-13 (README).
+  for (const auto& [name, every] : {std::pair{"intel.g2o", std::size_t{10}}, std::pair{"parking-garage.g2o", std::size_t{50}}}) {
+    INFO(name);
+    run::OnlineOptions o;
+    o.solve_every = every;
+    const run::OnlineResult r = run::runOnline(graphPath(name), o);
+    REQUIRE(r.solved);
+    CHECK(r.keyframes == r.vertices);
+    CHECK(r.loop_data == r.edges - (r.vertices - 1));  // every edge that is not the chain came as loop data
+    CHECK(r.closures == r.loop_data);                  // and closed a loop
+    CHECK(r.solves == (r.vertices - 1) / every + ((r.vertices - 1) % every != 0));
+    CHECK(r.final_chi2 <= 1.01 * r.batch_chi2);
+    CHECK(r.final_chi2 >= r.batch_chi2 * (1 - 1e-6));  // not below the optimum: the same cost
+  }
+  CHECK_THROWS_WITH(run::runOnline(graphPath("intel.g2o"), run::OnlineOptions{.solve_every = 0}),
+                    "pose_graph online: solve_every must be at least 1");
+}

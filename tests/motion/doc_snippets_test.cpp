@@ -5,6 +5,7 @@
 #include <wolfpack/motion/detail/fixed_size.hpp>
 #include <wolfpack/motion/models/imu.hpp>
 #include <wolfpack/motion/models/odom2d.hpp>
+#include <wolfpack/motion/models/reported_covariance.hpp>
 #include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/pose_types.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
@@ -110,6 +111,18 @@ TEST_CASE("doc snippet: motion/models/imu.hpp and odom2d.hpp", "[motion][docs]")
     motion::Preintegrator<motion::Odom2dTwist, double> pre(motion::Odom2dTwist<double>({0.05, 0.05}));
     // doc-snippet-end
     CHECK(pre.size() == 0);
+  }
+  {
+    const TimeStamp t0 = TimeStamp::fromSeconds(1.0), t1 = TimeStamp::fromSeconds(2.0);
+    const Eigen::Matrix3d Sigma = Eigen::Vector3d(1e-4, 1e-4, 1e-6).asDiagonal();
+    // doc-snippet: include/wolfpack/motion/models/reported_covariance.hpp
+    using Model = motion::Odom2dWithCovariance<double>;   // in a Problem: Odom2dCovProcessor
+    motion::Preintegrator<motion::Odom2dWithCovariance, double> pre;
+    pre.reset(t0);
+    motion::Status s = pre.integrate(t1, Model::sample(Eigen::Vector3d(0.5, 0.0, 0.1), Sigma));
+    // doc-snippet-end
+    CHECK(s == motion::Status::kOk);
+    CHECK(pre.covariance().isApprox(Sigma));
   }
 }
 

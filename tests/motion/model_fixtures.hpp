@@ -10,6 +10,7 @@
 #include <wolfpack/motion/models/imu.hpp>
 #include <wolfpack/motion/models/odom2d.hpp>
 #include <wolfpack/motion/models/odom3d.hpp>
+#include <wolfpack/motion/models/reported_covariance.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
 
 #include <Eigen/Core>
@@ -120,6 +121,36 @@ struct Fixture<motion::DiffDrive> {
   static Eigen::Vector2d standstill() { return Eigen::Vector2d::Zero(); }
 };
 
+/// Increments with their own covariance: Base's increments, a random SPD Σ_δ per sample.
+template <template <class> class Base, template <class> class M>
+struct ReportedFixture {
+  static constexpr double dt = Fixture<Base>::dt;
+  template <class T>
+  static M<T> model() {
+    return M<T>();
+  }
+  static typename M<double>::Data data(Rng& rng) {
+    using Cov = typename M<double>::Covariance;
+    constexpr int n = Cov::RowsAtCompileTime;
+    Cov A;
+    for (int c = 0; c < n; ++c) A.col(c) = uniform<Eigen::Matrix<double, n, 1>>(rng, -0.01, 0.01);
+    return M<double>::sample(Fixture<Base>::data(rng), A * A.transpose() + Cov::Identity() * 1e-5);
+  }
+  static Eigen::Matrix<double, 0, 1> calib() { return {}; }
+  static typename M<double>::Data standstill() {
+    using Cov = typename M<double>::Covariance;
+    return M<double>::sample(Fixture<Base>::standstill(), Cov::Identity() * 1e-6);
+  }
+};
+template <>
+struct Fixture<motion::Odom2dWithCovariance> : ReportedFixture<motion::Odom2d, motion::Odom2dWithCovariance> {
+  static constexpr const char* kName = "odom2d_cov";
+};
+template <>
+struct Fixture<motion::Odom3dWithCovariance> : ReportedFixture<motion::Odom3d, motion::Odom3dWithCovariance> {
+  static constexpr const char* kName = "odom3d_cov";
+};
+
 /// A model template as a type, for TEMPLATE_LIST_TEST_CASE: its fixture, and pre-integrators of it.
 template <template <class> class M>
 struct ModelTag {
@@ -131,7 +162,8 @@ struct ModelTag {
 };
 
 using AllModels = std::tuple<ModelTag<motion::Imu>, ModelTag<motion::Odom2d>, ModelTag<motion::Odom2dTwist>,
-                             ModelTag<motion::Odom3d>, ModelTag<motion::DiffDrive>>;
+                             ModelTag<motion::Odom3d>, ModelTag<motion::DiffDrive>,
+                             ModelTag<motion::Odom2dWithCovariance>, ModelTag<motion::Odom3dWithCovariance>>;
 
 /// The scalar of a generic lambda's argument (double, or a ceres::Jet in autodiff checks).
 template <class X>

@@ -7,6 +7,7 @@
 #include <wolfpack/motion/preintegrator.hpp>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -145,19 +146,23 @@ TEMPLATE_LIST_TEST_CASE("motion: propagated covariance matches a Monte Carlo of 
 
   constexpr int n = Pre::Model::kDeltaDim;
   Eigen::Matrix<double, n, n> C = Eigen::Matrix<double, n, n>::Zero();
+  // A square root of each sample's Q (symmetric: Q may be singular, e.g. a reported covariance's
+  // entries are not noisy).
+  using DataCov = typename motion::ModelTypes<typename Pre::Model>::DataCov;
+  std::vector<DataCov> sqrtQ;
+  for (int k = 0; k < kSamples; ++k) {
+    const Eigen::SelfAdjointEigenSolver<DataCov> es(model.dataCovariance(us[k], Fx::dt));
+    sqrtQ.push_back(es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal());
+  }
   Rng rng(99);
   std::normal_distribution<double> N01;
   for (int run = 0; run < kRuns; ++run) {
     PreDelta noisy(model);
     noisy.reset(TimeStamp::fromNanoseconds(kT0), Fx::calib());
     for (int k = 0; k < kSamples; ++k) {
-      const auto L = Eigen::LLT<typename motion::ModelTypes<typename Pre::Model>::DataCov>(
-                         model.dataCovariance(us[k], Fx::dt))
-                         .matrixL()
-                         .toDenseMatrix();
       typename Pre::Data w;
       for (int i = 0; i < w.size(); ++i) w[i] = N01(rng);
-      REQUIRE(noisy.integrate(stampOf(k + 1, Fx::dt), typename Pre::Data(us[k] + L * w)) == motion::Status::kOk);
+      REQUIRE(noisy.integrate(stampOf(k + 1, Fx::dt), typename Pre::Data(us[k] + sqrtQ[k] * w)) == motion::Status::kOk);
     }
     const Eigen::Matrix<double, n, 1> e = noisy.delta().minus(pre.delta());
     C += e * e.transpose() / kRuns;
@@ -314,4 +319,57 @@ TEST_CASE("motion: bad samples are refused with a status and change nothing", "[
   const Pre full_before = full;
   CHECK(full.integrate(stampOf(65, Fx::dt), u) == motion::Status::kBufferFull);
   requireSame(full, full_before);
+}
+
+TEST_CASE("motion: a sample's reported covariance is its delta's, and a bad one is refused", "[motion][preintegrator]") {
+  // One 3D increment with a large rotation (J_δ_v = diag(I, Jr) far from I) and a full Σ_δ: the
+  // one-sample buffer's covariance is Σ_δ itself, and the delta is Odom3d's.
+  using M = motion::Odom3dWithCovariance<double>;
+  Eigen::Matrix<double, 6, 1> inc;
+  inc << 0.5, -0.2, 0.1, 0.3, -0.6, 0.9;
+  Eigen::Matrix<double, 6, 6> A;
+  Rng rng(5);
+  for (int c = 0; c < 6; ++c) A.col(c) = uniform<Eigen::Matrix<double, 6, 1>>(rng, -0.1, 0.1);
+  const Eigen::Matrix<double, 6, 6> sigma = A * A.transpose() + Eigen::Matrix<double, 6, 6>::Identity() * 1e-4;
+  const M::Data u = M::sample(inc, sigma);
+  CHECK(M::covariance(u) == sigma);
+  motion::Preintegrator<motion::Odom3dWithCovariance, double, 8> pre;
+  pre.reset(TimeStamp::fromSeconds(1.0));
+  REQUIRE(pre.integrate(TimeStamp::fromSeconds(2.0), u) == motion::Status::kOk);
+  CHECK((pre.covariance() - sigma).norm() <= 1e-14 * sigma.norm());
+  motion::Preintegrator<motion::Odom3d, double, 8> plain;
+  plain.reset(TimeStamp::fromSeconds(1.0));
+  REQUIRE(plain.integrate(TimeStamp::fromSeconds(2.0), inc) == motion::Status::kOk);
+  CHECK(pre.delta().minus(plain.delta()).norm() == 0.0);
+
+  SECTION("not positive definite: kBadCovariance, nothing changes") {
+    Eigen::Matrix<double, 6, 6> bad = sigma;
+    bad(2, 2) = -1e-3;
+    REQUIRE(pre.integrate(TimeStamp::fromSeconds(3.0), M::sample(inc, bad)) == motion::Status::kBadCovariance);
+    CHECK(pre.size() == 1);
+    CHECK((pre.covariance() - sigma).norm() <= 1e-14 * sigma.norm());
+  }
+  SECTION("a split shares the covariance by time: the two halves add back to Σ_δ") {
+    const M model;
+    const M::Data half = model.fraction(u, 0.5);
+    CHECK((M::covariance(half) * 2.0 - sigma).norm() <= 1e-15 * sigma.norm());
+  }
+}
+
+TEMPLATE_TEST_CASE("motion: the reported-covariance fused step equals the generic one", "[motion][preintegrator]",
+                   ModelTag<motion::Odom2dWithCovariance>, ModelTag<motion::Odom3dWithCovariance>) {
+  using Fx = typename TestType::Fx;
+  const auto m = Fx::template model<double>();
+  using M = std::decay_t<decltype(m)>;
+  Rng rng(17);
+  typename M::Delta D_f = M::Delta::identity(), D_r = D_f;
+  typename motion::ModelTypes<M>::DeltaCov Q_f = motion::ModelTypes<M>::DeltaCov::Zero(), Q_r = Q_f;
+  typename motion::ModelTypes<M>::CalibJac J_f, J_r;
+  for (int k = 0; k < 50; ++k) {
+    const auto u = Fx::data(rng);
+    m.step(D_f, &Q_f, &J_f, u, Fx::calib(), Fx::dt);
+    motion::referenceStep(m, D_r, &Q_r, &J_r, u, Fx::calib(), Fx::dt);
+  }
+  CHECK(D_f.minus(D_r).norm() <= 1e-12);
+  CHECK((Q_f - Q_r).norm() <= 1e-12 * Q_r.norm());
 }

@@ -511,6 +511,18 @@ TEST_CASE("problem json: every motion model's parameters") {
   CHECK(op.model.noise().k_disp_to_disp == 0.3);
   CHECK(op.model.noise().k_rot_to_rot == motion::OdometryNoise<double>{}.k_rot_to_rot);
 
+  // Samples that carry their covariance: nothing to tune, so a noise key is an error, not ignored.
+  params::Reader cov(params::parse(R"({"model": {}, "vote": {"max_time_span": 0.5}})"));
+  CHECK(cov.as<Odom3dCovProcessor::Params>().vote.max_time_span == 0.5);
+  cov.finish();
+  CHECK_THROWS_WITH(
+      [] {
+        params::Reader r(params::parse(R"({"model": {"k_disp_to_disp": 0.3}})"));
+        static_cast<void>(r.as<Odom2dCovProcessor::Params>());
+        r.finish();
+      }(),
+      Catch::Contains("/model/k_disp_to_disp") && Catch::Contains("nothing is read here"));
+
   params::Reader wheels(params::parse(R"({"model": {"k_wheel_var": 2e-4, "min_wheel_var": 1e-9, "min_var_rate": 4e-6}})"));
   const DiffDriveProcessor::Params wp = wheels.as<DiffDriveProcessor::Params>();
   wheels.finish();
@@ -562,6 +574,19 @@ TEST_CASE("problem json: solver settings that would make every solve fail or do 
   p = {};
   p.max_iterations = -1;
   CHECK_THROWS_WITH(ceres_backend::EngineCore(p), Catch::Contains("max_num_iterations"));
+
+  // setParams, for a different last solve: the same check, nothing changed when refused.
+  ceres_backend::EngineCore core(ceres_backend::BackendParams{});
+  p = {};
+  p.max_iterations = 7;
+  core.setParams(p);
+  CHECK(core.params().max_iterations == 7);
+  p.initial_trust_region_radius = 1e-40;
+  CHECK_THROWS_WITH(core.setParams(p), Catch::Contains("initial_trust_region_radius"));
+  CHECK(core.params().initial_trust_region_radius == ceres_backend::BackendParams{}.initial_trust_region_radius);
+  p = {};
+  p.threaded = true;
+  CHECK_THROWS_WITH(core.setParams(p), Catch::Contains("cannot change `threaded`"));
 }
 
 // The README's Problem and the problem headers' "Minimal use" blocks, compiled and run: the text

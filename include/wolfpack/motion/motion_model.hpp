@@ -20,6 +20,8 @@
 // pre-integrator uses it when present, and tests compare it with the generic referenceStep().
 // Optionally `bool inRange(u)`: whether a finite sample is within the sensor's measurement range;
 // the pre-integrator refuses one that is not (Status::kBeyondRange) before integrating it.
+// Optionally `bool covarianceValid(u)`: for a sample that carries its own covariance
+// (models/reported_covariance.hpp), whether it is positive definite (else Status::kBadCovariance).
 // Optionally `DeltaCov covarianceFloor(dt) const`: a covariance added to each sample's δ (one more
 // noise term of the step, so split and join stay exact), for a model whose input noise cannot span
 // the delta's tangent (a twist or two wheels drive a 3-dim planar delta through 2 inputs: at

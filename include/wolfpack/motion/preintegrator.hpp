@@ -178,13 +178,16 @@ class Preintegrator {
     clearIntegrals();
   }
 
-  /// Integrates one sample; refuses (changing nothing) NaN/Inf, samples beyond the model's range,
-  /// stamps not after the last, gaps, overflow.
+  /// Integrates one sample; refuses (changing nothing) NaN/Inf, samples beyond the model's range or
+  /// with an invalid reported covariance, stamps not after the last, gaps, overflow.
   [[nodiscard]] Status integrate(TimeStamp t, const Data& u) {
     if (!started_) return Status::kNotStarted;
     if (!u.allFinite()) return Status::kNonFinite;
     if constexpr (requires { model_.inRange(u); }) {  // a model with a measurement range (motion_model.hpp)
       if (!model_.inRange(u)) return Status::kBeyondRange;
+    }
+    if constexpr (requires { model_.covarianceValid(u); }) {  // a sample that carries its covariance
+      if (!model_.covarianceValid(u)) return Status::kBadCovariance;
     }
     const TimeStamp t_last = last();
     if (t < t_last) return Status::kOutOfOrder;

@@ -35,6 +35,7 @@
 //     MotionProcessor    {"model": <model>, "preintegrator": {"max_gap": [s]}, "vote": <vote>,
 //                         "hold": "backward" | "forward", "time_tolerance", "reintegration_threshold", "loss": <loss>}
 //       <model>  Odom2d, Odom3d  {"k_disp_to_disp", "k_disp_to_rot", "k_rot_to_rot", "min_disp_var", "min_rot_var"}
+//                Odom2dWithCovariance, Odom3dWithCovariance  {} (each sample carries its covariance)
 //                Odom2dTwist     {"lin_noise", "ang_noise", "min_var_rate"}
 //                DiffDrive       {"k_wheel_var", "min_wheel_var", "min_var_rate"}
 //                Imu             {"acc_noise", "gyro_noise", "acc_drift", "gyro_drift", "acc_range", "gyro_range", "gravity": [3],
@@ -79,6 +80,7 @@
 #include <wolfpack/motion/models/odom2d.hpp>
 #include <wolfpack/motion/models/odom3d.hpp>
 #include <wolfpack/motion/models/odometry_noise.hpp>
+#include <wolfpack/motion/models/reported_covariance.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
 #include <wolfpack/params/params.hpp>
 #include <wolfpack/problem/problem.hpp>
@@ -402,6 +404,9 @@ template <class S>
 void readParams(params::Reader& r, Odom3d<S>& m) {
   ::wolfpack::detail::json::readModel(r, m, m.noise());
 }
+/// Nothing to tune: each sample carries its covariance ({} only; any key is an unknown key).
+template <class Base>
+void readParams(params::Reader&, ReportedCovariance<Base>&) {}
 template <class S>
 void readParams(params::Reader& r, DiffDrive<S>& m) {
   ::wolfpack::detail::json::readModel(r, m, m.noise());

@@ -259,6 +259,17 @@ SolveResults EngineCore::waitResults() {
   return std::move(impl_->results);
 }
 
+void EngineCore::setParams(const BackendParams& p) {
+  if (p.threaded != impl_->params.threaded)
+    throw std::invalid_argument("wolfpack::ceres_backend: setParams cannot change `threaded` (the solver thread exists or not)");
+  ::ceres::Solver::Options options = solverOptions(p);  // throws on what Ceres refuses, nothing changed
+  std::lock_guard lock(impl_->mutex);
+  if (impl_->requested || impl_->solving)
+    throw std::logic_error("wolfpack::ceres_backend: setParams during a solve (poll() until it is written back)");
+  impl_->params = p;
+  impl_->options = std::move(options);
+}
+
 bool EngineCore::busy() const {
   std::lock_guard lock(impl_->mutex);
   return impl_->requested || impl_->solving;

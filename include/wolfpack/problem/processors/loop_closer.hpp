@@ -54,7 +54,6 @@
 #include <algorithm>
 #include <concepts>
 #include <cstddef>
-#include <iterator>
 #include <optional>
 #include <vector>
 
@@ -156,11 +155,16 @@ class LoopCloser {
     Datum d;
   };
 
-  // How many keyframes of the trajectory lie after `older` up to and including `newer` (both exist).
+  // Whether at least n keyframes of the trajectory lie after `older` up to and including `newer`
+  // (both exist, older first): a walk of at most n steps, not the whole gap.
   template <class Tree, class FrameT>
-  static std::size_t keyframesApart(const Tree& tree, const FrameT& older, const FrameT& newer) {
+  static bool atLeastApart(const Tree& tree, const FrameT& older, const FrameT& newer, std::size_t n) {
     const auto& traj = tree.trajectory();
-    return static_cast<std::size_t>(std::distance(traj.find(older.t.ns()), traj.find(newer.t.ns())));
+    auto it = traj.find(older.t.ns());
+    for (std::size_t k = 0; k < n; ++k) {
+      if (it == traj.end() || ++it == traj.end() || it->first > newer.t.ns()) return false;
+    }
+    return true;
   }
 
   template <class Ctx>
@@ -176,9 +180,9 @@ class LoopCloser {
     TimeStamp best_t;
     for (const Entry& e : database_) {
       const auto* past = tree.frame(ctx.frameHandle(e.frame));
-      if (past->t >= current->t || keyframesApart(tree, *past, *current) < params_.min_keyframes_apart) continue;
+      if (past->t >= current->t) continue;
       const double s = Policy::similarity(d, e.d);
-      if (!(s >= params_.min_similarity)) continue;
+      if (!(s >= params_.min_similarity) || !atLeastApart(tree, *past, *current, params_.min_keyframes_apart)) continue;
       if (params_.max_distance > 0 &&
           (past->blocks.state.template get<key::P>().coeffs() - current->blocks.state.template get<key::P>().coeffs()).norm() >
               params_.max_distance)

@@ -67,6 +67,8 @@ class Engine {
   explicit Engine(const Params& p) : core_(p) {}
 
   const Params& params() const { return core_.params(); }
+  /// The options of the next solves (EngineCore::setParams: not `threaded`, not during a solve).
+  void setParams(const Params& p) { core_.setParams(p); }
 
   /// Drains the tree's change log into the solver's queue (main thread).
   void update(TreeT& tree) { core_.enqueue(translate(tree)); }

@@ -93,6 +93,9 @@ class EngineCore {
   ~EngineCore();
 
   const BackendParams& params() const;
+  /// New solver options for the next solves (a tighter last solve); std::invalid_argument if Ceres
+  /// refuses them or `threaded` changes, std::logic_error while a solve is running.
+  void setParams(const BackendParams& p);
 
   /// Queues changes for the next solve (main thread).
   void enqueue(std::vector<Op> ops);

@@ -5,6 +5,8 @@
 //   Odom2dSensor + Odom2dProcessor        increments (dx, dy, dθ) in the body frame (motion::Odom2d)
 //   Odom2dSensor + Odom2dTwistProcessor   velocities (v, ω) (motion::Odom2dTwist)
 //   Odom3dSensor + Odom3dProcessor        increments (dp, dθ) in 3D (motion::Odom3d)
+//   Odom2dSensor + Odom2dCovProcessor,    increments with their covariance (a front end's, a pose
+//   Odom3dSensor + Odom3dCovProcessor     graph's odometry edges: motion/models/reported_covariance.hpp)
 //   DiffDriveSensor + DiffDriveProcessor  wheel angle increments, with the static calibration
 //                                         (r_L, r_R, b) as sensor parameter "I" (self-calibration)
 //
@@ -16,6 +18,7 @@
 #include <wolfpack/motion/models/diffdrive.hpp>
 #include <wolfpack/motion/models/odom2d.hpp>
 #include <wolfpack/motion/models/odom3d.hpp>
+#include <wolfpack/motion/models/reported_covariance.hpp>
 #include <wolfpack/problem/processors/motion_processor.hpp>
 
 namespace wolfpack {
@@ -33,6 +36,8 @@ struct DiffDriveSensor {
 using Odom2dProcessor = MotionProcessor<"odom2d", motion::Odom2d>;
 using Odom2dTwistProcessor = MotionProcessor<"odom2d_twist", motion::Odom2dTwist>;
 using Odom3dProcessor = MotionProcessor<"odom3d", motion::Odom3d>;
+using Odom2dCovProcessor = MotionProcessor<"odom2d_cov", motion::Odom2dWithCovariance>;
+using Odom3dCovProcessor = MotionProcessor<"odom3d_cov", motion::Odom3dWithCovariance>;
 using DiffDriveProcessor = MotionProcessor<"diff_drive", motion::DiffDrive>;
 
 }  // namespace wolfpack

@@ -90,6 +90,7 @@ struct Graph {
   using Vec = Eigen::Matrix<double, kDim, 1>;
   using Rot = KeyGroup<key::O, Space>;
   struct Edge {
+    static constexpr int kDim = Space::kDim, kInfo = Graph::kInfo;
     int i = 0, j = 0;  // vertex indices: j measured in i
     Vec z_p = Vec::Zero();
     Rot R_z = Rot::identity();
@@ -178,6 +179,20 @@ std::pair<double, double> isotropicWeights(const Eigen::Matrix<double, kInfo, kI
     const Eigen::Matrix3d Irr = I.template bottomRightCorner<3, 3>();
     return {tau, 3.0 / (2.0 * Irr.inverse().trace())};
   }
+}
+
+/// W with ‖W e_w‖² = g2o's e_gᵀ Λ e_g for RelativePose's error e_w: W = Lᵀ B (Λ = L Lᵀ),
+/// e_g = B e_w, B = blockdiag(R_zᵀ, c), c = 1 in 2D, ½ in 3D (g2o's quaternion vector, to second order).
+template <class Edge>
+auto residualSqrtInformation(const Edge& e) {
+  constexpr int n = Edge::kInfo, d = Edge::kDim;
+  using Mat = Eigen::Matrix<double, n, n>;
+  const Mat Lt = Eigen::LLT<Mat>(e.information).matrixU();
+  Mat B = Mat::Zero();
+  B.template topLeftCorner<d, d>() = e.R_z.rotation().transpose();
+  B.template bottomRightCorner<n - d, n - d>().setIdentity();
+  if constexpr (d == 3) B.template bottomRightCorner<3, 3>() *= 0.5;
+  return Mat(Lt * B);
 }
 
 /// The typed graph of a g2o file of Space's dimension; std::invalid_argument if it is the other
@@ -372,14 +387,7 @@ Solution<Space> solve(const Graph<Space>& g, const std::vector<Pose<Space>>& ini
       tree.template addFactor<0>(feat, ChordalRelativePose<Space>(e.z_p, e.R_z, std::sqrt(e.tau), std::sqrt(e.kappa)),
                                  {.frames = {fi, fj}});
     } else {
-      // ‖Lᵀ e_g‖² = e_gᵀ Λ e_g, e_g = blockdiag(R_zᵀ, c) e_w (RelativePose's error e_w; c = ½ in 3D).
-      constexpr int n = Graph<Space>::kInfo;
-      const Eigen::Matrix<double, n, n> Lt = Eigen::LLT<Eigen::Matrix<double, n, n>>(e.information).matrixU();
-      Eigen::Matrix<double, n, n> B = Eigen::Matrix<double, n, n>::Zero();
-      B.template topLeftCorner<d, d>() = e.R_z.rotation().transpose();
-      B.template bottomRightCorner<n - d, n - d>().setIdentity();
-      if constexpr (d == 3) B.template bottomRightCorner<3, 3>() *= 0.5;
-      tree.template addFactor<0>(feat, RelativePose<Space>(e.z_p, e.R_z, Lt * B), {.frames = {fi, fj}});
+      tree.template addFactor<0>(feat, RelativePose<Space>(e.z_p, e.R_z, residualSqrtInformation(e)), {.frames = {fi, fj}});
     }
   }
   const auto t1 = Clock::now();
