@@ -108,6 +108,10 @@ if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
       PASS_REGULAR_EXPRESSION "sphere2500.g2o +3 +2500 +4949")
     add_test(NAME "examples: mrclam runs the five robots online" COMMAND mrclam)
     set_tests_properties("examples: mrclam runs the five robots online" PROPERTIES PASS_REGULAR_EXPRESSION "\n5 +[0-9]+ +0\\.[0-9]")
+    add_test(NAME "examples: mrclam writes a robot's trajectory as TUM"
+             COMMAND mrclam --robot 2 --seconds 60 --trajectory ${CMAKE_CURRENT_BINARY_DIR}/mrclam_robot)
+    set_tests_properties("examples: mrclam writes a robot's trajectory as TUM" PROPERTIES
+      PASS_REGULAR_EXPRESSION "[0-9]+ keyframe poses written to .*mrclam_robot2\\.tum")
     add_test(NAME "examples: diff_drive calibrates its wheels while it runs" COMMAND diff_drive)
     set_tests_properties("examples: diff_drive calibrates its wheels while it runs" PROPERTIES
       PASS_REGULAR_EXPRESSION "error +[-+]0\\.[0-2][0-9][0-9] % [-+]0\\.[0-2][0-9][0-9] % [-+]0\\.[0-2][0-9][0-9] %")

@@ -1,15 +1,20 @@
 // mrclam — MRCLAM Dataset 6, each robot: odometry + range-bearing landmark SLAM (issue 12, item 2).
 //
 // Usage: mrclam [--robot 1…5|all] [--map unknown|known|mixed] [--batch] [--seconds S]
-//               [--no-calibration] [--params FILE] [--data DIR]
+//               [--no-calibration] [--params FILE] [--data DIR] [--trajectory PREFIX]
 //   --no-calibration   the range bias b(β) = c₀ + c₂ β² fixed at 0 instead of estimated
 //   --data DIR   the dataset (default WOLFPACK_DATA_DIR/mrclam_dataset6)
+//   --trajectory PREFIX   write each robot's keyframe trajectory as TUM (PREFIX<robot>.tum: z = 0, yaw
+//                         about z), for evo or any TUM tool
 // Prints per robot: keyframes, keyframe ATE RMSE / max against the Vicon ground truth (no
 // alignment), dead reckoning's, the estimated landmarks' RMSE, the solve time, what was not used
 // (sightings of robots and unknown barcodes; every processor's refusals and drops: est.health()).
 #include "mrclam.hpp"
 
 #include "../common/data_dir.hpp"
+
+#include <wolfpack/io/tum.hpp>
+#include <wolfpack/lie/se2.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -22,7 +27,7 @@ namespace mr = wolfpack::examples::mrclam;
 namespace {
 int usage(const std::string& why) {
   std::fprintf(stderr, "mrclam: %s\nusage: mrclam [--robot 1..5|all] [--map unknown|known|mixed] [--batch] [--seconds S] "
-                       "[--params FILE] [--data DIR]\n", why.c_str());
+                       "[--params FILE] [--data DIR] [--trajectory PREFIX]\n", why.c_str());
   return 2;
 }
 }  // namespace
@@ -30,7 +35,7 @@ int usage(const std::string& why) {
 int main(int argc, char** argv) try {
   mr::RunOptions o;
   std::vector<int> robots{1, 2, 3, 4, 5};
-  std::string dir;
+  std::string dir, trajectory;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     auto value = [&]() -> std::string { return k + 1 < argc ? argv[++k] : std::string(); };
@@ -55,6 +60,9 @@ int main(int argc, char** argv) try {
       o.params = value();
     } else if (a == "--data") {
       dir = value();
+    } else if (a == "--trajectory") {
+      trajectory = value();
+      if (trajectory.empty()) return usage("--trajectory takes a file prefix");
     } else if (a == "--no-calibration") {
       o.calibrate = false;
     } else {
@@ -75,6 +83,14 @@ int main(int argc, char** argv) try {
     if (r.sightings_unknown_barcode) std::printf("      %zu sightings of barcodes not in Barcodes.dat\n", r.sightings_unknown_barcode);
     if (o.calibrate) std::printf("      range bias b(bearing) = %+.3f %+.3f bearing^2 m\n", r.range_bias[0], r.range_bias[1]);
     std::printf("%s", r.health.c_str());  // what each processor did not use, and why
+    if (!trajectory.empty()) {
+      std::vector<wolfpack::io::TumPose> poses;
+      for (const auto& [ns, x] : r.trajectory)
+        poses.push_back(wolfpack::io::tumPose(wolfpack::TimeStamp::fromNanoseconds(ns), wolfpack::lie::SE2d(x[0], x[1], x[2])));
+      const std::string path = trajectory + std::to_string(robot) + ".tum";
+      wolfpack::io::writeTum(path, poses);
+      std::printf("      %zu keyframe poses written to %s\n", poses.size(), path.c_str());
+    }
     if (r.solves_failed) status = 1;
   }
   return status;

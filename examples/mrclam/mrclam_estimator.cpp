@@ -15,6 +15,7 @@
 #include <wolfpack/problem/tree_manager.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
 #include <wolfpack/solver/ceres/backend_params_json.hpp>
+#include <wolfpack/tree/estimates.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -146,10 +147,12 @@ RunResult run(const io::MrclamDataset& data, const RunOptions& o) {
   }, robot.odometry, io::groups(robot.sightings));
   solve();
   r.seconds_total = std::chrono::duration<double>(Clock::now() - w0).count();
-  for (const auto& [ns, h] : est.tree().trajectory()) keep(*est.tree().frame(h));
-  est.tree().landmarks<PointLandmark2d>().forEach([&](auto, const auto& n) {  // the window keeps every one
-    landmarks[n.data.id] = n.blocks.state.template get<key::P>().coeffs();
-  });
+  for (const auto& k : tree::keyframeEstimates(est.tree())) {  // those still in the window
+    r.trajectory[k.t.ns()] = Eigen::Vector3d(k.state.get<key::P>().coeffs().x(), k.state.get<key::P>().coeffs().y(),
+                                             k.state.get<key::O>().angle());
+  }
+  for (const auto& l : tree::landmarkEstimates<PointLandmark2d>(est.tree()))  // the window keeps every one
+    landmarks[l.id] = l.state.get<key::P>().coeffs();
   r.keyframes = est.keyframesMade();
   r.solve_ms_median = examples::percentile(solve_ms, 0.5);
   r.solve_ms_max = solve_ms.empty() ? 0 : *std::max_element(solve_ms.begin(), solve_ms.end());

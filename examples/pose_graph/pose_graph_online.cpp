@@ -10,6 +10,7 @@
 #include <wolfpack/problem/health.hpp>
 #include <wolfpack/problem/problem.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
+#include <wolfpack/tree/estimates.hpp>
 
 #include <chrono>
 #include <sstream>
@@ -87,10 +88,8 @@ OnlineResult runAs(const io::G2oGraph& file, const OnlineOptions& o) {
                              std::to_string(graph.size()) + " vertices");
   std::vector<pg::Pose<Space>> poses;
   poses.reserve(graph.size());
-  for (const auto& [ns, h] : est.tree().trajectory()) {
-    const auto& s = est.tree().frame(h)->blocks.state;
-    poses.push_back({s.template get<key::P>().value(), s.template get<key::O>().value()});
-  }
+  for (const auto& k : tree::keyframeEstimates(est.tree()))
+    poses.push_back({k.state.template get<key::P>(), k.state.template get<key::O>()});
   r.final_chi2 = pg::g2oChi2(graph, poses);
 
   const auto b0 = Clock::now();

@@ -42,15 +42,23 @@ TEST_CASE("doc snippet: io/euroc.hpp", "[io][docs]") {
 
 TEST_CASE("doc snippet: io/tum.hpp and io/error.hpp", "[io][docs]") {
   const std::string dir = std::filesystem::path(test::writeTemp("groundtruth.txt", kTum)).parent_path().string();
-  const std::vector<io::TumPose> poses{{TimeStamp::fromSeconds(3.0), lie::SE3d::identity()}};
+  std::vector<io::TumPose> poses{{TimeStamp::fromSeconds(3.0), lie::SE3d::identity()}};
+  const TimeStamp t = TimeStamp::fromSeconds(4.0);
+  const double x = 1.5, y = -2.0, heading = 2.5;
   // doc-snippet: include/wolfpack/io/tum.hpp
   std::vector<io::TumPose> gt = io::readTum(dir + "/groundtruth.txt");
   Eigen::Vector3d p_w_b = gt[0].T_w_b.translation();
+  poses.push_back(io::tumPose(t, lie::SE2d(x, y, heading)));   // a planar robot's: z = 0, yaw about z
   io::writeTum(dir + "/estimate.txt", poses);   // "# timestamp tx ty tz qx qy qz qw" + one line each
   // doc-snippet-end
   CHECK(gt.size() == 2);
   CHECK(p_w_b.isApprox(Eigen::Vector3d(1, 2, 3)));
-  CHECK(io::readTum(dir + "/estimate.txt").size() == 1);
+  const auto back = io::readTum(dir + "/estimate.txt");
+  REQUIRE(back.size() == 2);
+  CHECK(back[1].T_w_b.translation().z() == 0.0);
+  const lie::SE2d planar = io::planarPose(back[1]);
+  CHECK(planar.translation().isApprox(Eigen::Vector2d(x, y)));
+  CHECK(planar.angle() == Approx(heading).epsilon(1e-14));
 
   const std::string path = dir + "/wolfpack_no_such_file.txt";
   std::string logged;

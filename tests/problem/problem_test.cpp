@@ -4,6 +4,8 @@
 
 #include "problem/hello_world.hpp"
 
+#include <wolfpack/io/tum.hpp>
+#include <wolfpack/tree/estimates.hpp>
 #include <wolfpack/tree/tree_dot.hpp>
 #include <wolfpack/tree/tree_io.hpp>
 
@@ -116,6 +118,22 @@ TEST_CASE("problem: hello world — odometry keyframes, range-bearing joins them
   est.tree().landmarks<PointLandmark2d>().forEach([&](auto, const auto& n) {
     CHECK((n.blocks.state.template get<key::P>().coeffs() - w.landmarks[n.data.id]).norm() < 1e-6);
   });
+  // The same estimate as plain values (tree/estimates.hpp), as a user writes it out.
+  std::vector<io::TumPose> poses;
+  std::map<int, Eigen::Vector2d> map;
+  // doc-snippet: include/wolfpack/tree/estimates.hpp
+  for (const auto& k : tree::keyframeEstimates(est.tree()))
+    poses.push_back(io::tumPose(k.t, lie::SE2d(k.state.get<key::P>().coeffs(), k.state.get<key::O>())));
+  for (const auto& l : tree::landmarkEstimates<PointLandmark2d>(est.tree())) map[l.id] = l.state.get<key::P>().coeffs();
+  // doc-snippet-end
+  REQUIRE(poses.size() == 11);
+  for (const auto& p : poses) {
+    CHECK((p.T_w_b.translation().head<2>() - World::pose(p.t.seconds()).p).norm() < 1e-6);
+    CHECK(std::abs(io::planarPose(p).angle() - World::pose(p.t.seconds()).R.angle()) < 1e-6);
+  }
+  CHECK(poses.front().t < poses.back().t);
+  REQUIRE(map.size() == 5);
+  for (const auto& [id, p] : map) CHECK((p - w.landmarks[static_cast<std::size_t>(id)]).norm() < 1e-6);
   // state(t) between keyframes: last keyframe ⊞ the odometry since.
   est.process<"odom">(at(10.05), World::increment(10.0, 10.05));
   motion::Pose2<double> x;

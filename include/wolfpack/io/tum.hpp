@@ -9,6 +9,7 @@
 // Minimal use:
 //   std::vector<io::TumPose> gt = io::readTum(dir + "/groundtruth.txt");
 //   Eigen::Vector3d p_w_b = gt[0].T_w_b.translation();
+//   poses.push_back(io::tumPose(t, lie::SE2d(x, y, heading)));   // a planar robot's: z = 0, yaw about z
 //   io::writeTum(dir + "/estimate.txt", poses);   // "# timestamp tx ty tz qx qy qz qw" + one line each
 //
 // Invariants
@@ -36,6 +37,7 @@
 
 #include <wolfpack/io/detail/text_lines.hpp>
 #include <wolfpack/io/error.hpp>
+#include <wolfpack/lie/se2.hpp>
 #include <wolfpack/lie/se3.hpp>
 #include <wolfpack/state/time_stamp.hpp>
 
@@ -64,6 +66,18 @@ namespace detail {
 /// |‖q‖² − 1| below this (≈ 4.5 ε) is a unit quaternion up to rounding: read without renormalizing.
 inline constexpr double kUnitToRounding = 1e-15;
 }  // namespace detail
+
+/// A planar pose as a TUM pose: z = 0, the heading a rotation about z (how evo and the TUM tools
+/// take a 2D trajectory); planarPose() gives (x, y, heading) back.
+inline TumPose tumPose(TimeStamp t, const lie::SE2d& T_w_b) {
+  return {t, lie::SE3d(Eigen::Vector3d(T_w_b.translation().x(), T_w_b.translation().y(), 0.0),
+                       lie::SO3d::exp(Eigen::Vector3d(0.0, 0.0, T_w_b.angle())))};
+}
+/// The planar part of a TUM pose: (x, y) and the heading of its x axis in the x-y plane.
+inline lie::SE2d planarPose(const TumPose& p) {
+  const Eigen::Vector3d x_axis = p.T_w_b.so3().act(Eigen::Vector3d::UnitX());
+  return lie::SE2d(p.T_w_b.translation().x(), p.T_w_b.translation().y(), std::atan2(x_axis.y(), x_axis.x()));
+}
 
 inline std::vector<TumPose> readTum(const std::string& path) {
   return detail::readRows<8, TumPose>(
