@@ -447,6 +447,22 @@ TEST_CASE("problem json: a tree manager's parameters, and no solver for a Proble
   CHECK(windowedError(R"({"first_frame": {"mode": "fix"}, "sensors": {"odom": {"processors": {"odom2d": {}}}},
                           "tree_manager": {"oldest": "marginalise"}})") ==
         "[wolfpack.param.range] /tree_manager/oldest: must be one of \"fix\", \"prior\", \"marginalize\", got \"marginalise\"");
+  // Issue 14: `window: 2` with the oldest keyframe fixed diverged silently; now a named error, in
+  // the JSON and through the API; with "marginalize" a window of 2 is a filter and is accepted.
+  CHECK(windowedError(R"({"first_frame": {"mode": "fix"}, "sensors": {"odom": {"processors": {"odom2d": {}}}},
+                          "tree_manager": {"window": 2}})") ==
+        "[wolfpack.param.range] /tree_manager/window: a window of 2 that fixes or re-priors its oldest keyframe "
+        "forgets everything at each slide (it diverges): use \"oldest\": \"marginalize\" or a window of at least 3, got 2");
+  CHECK(windowedError(R"({"first_frame": {"mode": "fix"}, "sensors": {"odom": {"processors": {"odom2d": {}}}},
+                          "tree_manager": {"window": 2, "oldest": "marginalize"}})") == "<no error>");
+  SlidingWindow::Params two;
+  two.window = 2;
+  CHECK_THROWS_WITH(SlidingWindow(two), Catch::Contains("window 2: a window of 2 that fixes"));
+  two.oldest = OldestPolicy::kMarginalize;
+  CHECK(SlidingWindow(two).params.window == 2);
+  DualRateWindow::Params one;
+  one.window = 1;
+  CHECK_THROWS_WITH(DualRateWindow(one), "wolfpack tree manager: window 1: must be >= 2");
 
   params::Reader dual(params::parse(R"({"window": 12, "recent": 4, "rate": 2, "oldest": "fix"})"));
   const DualRateWindow::Params d = dual.as<DualRateWindow::Params>();

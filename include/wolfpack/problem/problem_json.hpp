@@ -262,6 +262,8 @@ template <class P>
 void readWindow(params::Reader& r, P& p) {
   p.window = r.optional("window", p.window, params::rule("must be >= 2", [](std::size_t n) { return n >= 2; }));
   p.oldest = r.optional("oldest", p.oldest);
+  if (const char* why = windowProblem(p.window, p.oldest))
+    throw params::Error(params::ErrorKind::Range, r.path() + "/window", why, std::to_string(p.window));
   p.prior_sigma = r.optional("prior_sigma", p.prior_sigma, params::standardDeviation());
   p.remove_orphan_landmarks = r.optional("remove_orphan_landmarks", p.remove_orphan_landmarks);
 }

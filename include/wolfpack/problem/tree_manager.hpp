@@ -45,6 +45,8 @@
 
 #include <cstddef>
 #include <iterator>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -67,6 +69,23 @@ struct KeepAll {
 enum class OldestPolicy : std::uint8_t { kFix, kPrior, kMarginalize };
 
 namespace detail {
+/// Why window parameters cannot work, or nullptr: a window under 2 keyframes holds no motion factor,
+/// and a window of 2 that fixes (or re-priors) its oldest keyframe keeps one free keyframe and drops
+/// what the removed one knew at every slide — it diverged silently (issue 14).
+inline const char* windowProblem(std::size_t window, OldestPolicy oldest) {
+  if (window < 2) return "must be >= 2";
+  if (window == 2 && oldest != OldestPolicy::kMarginalize)
+    return "a window of 2 that fixes or re-priors its oldest keyframe forgets everything at each slide "
+           "(it diverges): use \"oldest\": \"marginalize\" or a window of at least 3";
+  return nullptr;
+}
+template <class P>
+const P& checkedWindow(const P& p) {
+  if (const char* why = windowProblem(p.window, p.oldest))
+    throw std::invalid_argument(std::string("wolfpack tree manager: window ") + std::to_string(p.window) + ": " + why);
+  return p;
+}
+
 /// What a window counts (SlidingWindow's and DualRateWindow's public fields).
 struct WindowCounts {
   std::size_t removed_total = 0;       // keyframes removed
@@ -227,11 +246,11 @@ struct SlidingWindow : detail::WindowCounts {
     bool remove_orphan_landmarks = true;
   };
   SlidingWindow() = default;
-  explicit SlidingWindow(const Params& p) : params(p) {}
+  explicit SlidingWindow(const Params& p) : params(detail::checkedWindow(p)) {}  // std::invalid_argument (windowProblem)
 
   template <class TreeT>
   void keyframeAdded(TreeT& tree) {
-    const std::size_t keep = params.window < 2 ? 2 : params.window;
+    const std::size_t keep = params.window;
     OldestPolicy anchor = params.oldest;
     if (tree.numFrames() > keep) {
       if (params.remove_orphan_landmarks) detail::WindowCommon::constrainedLandmarks(tree, constrained_);
@@ -259,7 +278,7 @@ struct DualRateWindow : detail::WindowCounts {
     bool remove_orphan_landmarks = true;
   };
   DualRateWindow() = default;
-  explicit DualRateWindow(const Params& p) : params(p) {}
+  explicit DualRateWindow(const Params& p) : params(detail::checkedWindow(p)) {}
 
   template <class TreeT>
   void keyframeAdded(TreeT& tree) {
@@ -277,7 +296,7 @@ struct DualRateWindow : detail::WindowCounts {
       }
     }
     const OldestPolicy anchor =
-        detail::WindowCommon::removeOldest(tree, params.window < 2 ? 2 : params.window, params.oldest, *this);
+        detail::WindowCommon::removeOldest(tree, params.window, params.oldest, *this);
     if (params.remove_orphan_landmarks) detail::WindowCommon::removeOrphanedLandmarks(tree, constrained_);
     detail::WindowCommon::anchorOldest(tree, anchor, params.prior_sigma);
   }
