@@ -1,5 +1,6 @@
 // Faults a deployed estimator meets (issue 14; docs/tree.md §3, rules 6 and 10): an IMU that stops
-// and resumes, its clock jumping back or forward by an hour, a stream of only NaN. Each is handled
+// and resumes, its clock jumping back or forward by an hour, a stream of only NaN, a pose stream in
+// another frame than the IMU's (a frame mix-up). Each is handled
 // by a named rule, shows in health(), and the estimate stays valid: finite, at rest at the origin.
 #include "support/time.hpp"
 
@@ -9,7 +10,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <iostream>
 #include <limits>
+#include <numbers>
+#include <string>
 
 namespace wolfpack::test {
 namespace {
@@ -26,6 +30,7 @@ struct Rig {
   }()};
   std::int64_t k = 0;            // the next sample's index on the true clock
   Duration imu_clock_error{};    // what the IMU's clock adds to the true stamp
+  PoseMeasurement<Space3d> fix = imupose::fixAtOrigin();  // what the pose sensor reports
   ProcessorHealth health(std::size_t i) const { return est.health().processors[i]; }
 
   /// `seconds` of data; returns how many IMU samples came back with `expect` (and REQUIREs the rest kOk).
@@ -39,7 +44,7 @@ struct Rig {
         if (s == expect) ++n_expect;
         else REQUIRE(s == motion::Status::kOk);
       }
-      if (k % 20 == 0) static_cast<void>(est.process<"pose">(t, imupose::fixAtOrigin()));  // 10 Hz on IMU stamps: each keyframe (0.5 s) gets one
+      if (k % 20 == 0) static_cast<void>(est.process<"pose">(t, fix));  // 10 Hz on IMU stamps: each keyframe (0.5 s) gets one
       if (k % 100 == 0) {
         const SolveReport s = est.solve();
         INFO(s.brief);
@@ -116,6 +121,43 @@ TEST_CASE("faults: a stream of only NaN is refused sample by sample; the state s
   r.checkValid();
   CHECK(r.run(2.0, motion::Status::kGap) == 1);  // 2 s of NaN is a gap: the chain restarts on the first real sample
   r.checkValid();
+}
+
+TEST_CASE("faults: a pose stream in another frame (a frame mix-up) is named by health(), a consistent one is not") {
+  // No datum of a mix-up is wrong on its own; after a solve every factor kind's χ²/dim shows it.
+  Rig good;
+  good.run(10.0);
+  const Health ok = good.est.health();
+  REQUIRE_FALSE(ok.factors.empty());
+  for (const FactorConsistency& c : ok.factors) {
+    CAPTURE(c.factor, c.chi2PerDim());
+    CHECK_FALSE(c.disagrees());
+  }
+  CHECK(describe(ok).find("DISAGREEMENT") == std::string::npos);
+  {
+    auto& est = good.est;
+    // doc-snippet: include/wolfpack/problem/consistency.hpp
+    for (const FactorConsistency& c : factorConsistency(est.tree()))
+      if (c.disagrees()) std::cerr << c.factor << ": chi2/dim " << c.chi2PerDim() << '\n';
+    // doc-snippet-end
+  }
+  CHECK(describe(ok).find("factors after the last solve: Motion") != std::string::npos);
+
+  Rig mixed;  // the pose source's frame is y-up, the IMU's z-up: the fixes say "tilted 90°"
+  mixed.fix.R = lie::SO3d::exp(Eigen::Vector3d(std::numbers::pi / 2, 0.0, 0.0));
+  mixed.run(10.0);
+  const Health bad = mixed.est.health();
+  bool named = false;
+  for (const FactorConsistency& c : bad.factors) {
+    CAPTURE(c.factor, c.chi2PerDim());
+    named = named || c.disagrees();
+  }
+  CHECK(named);
+  INFO(describe(bad));
+  CHECK(describe(bad).find("DISAGREEMENT: ") != std::string::npos);
+  CHECK(bad.processors[1].refused() == 0);  // nothing is refused: each fix is a plausible datum
+  REQUIRE(mixed.est.tree().check().ok());
+  CHECK(mixed.est.tree().frame(mixed.est.tree().lastFrame())->blocks.state.get<key::P>().coeffs().allFinite());
 }
 
 }  // namespace wolfpack::test

@@ -11,16 +11,21 @@
 //   std::cout << describe(est.health());
 //   if (!est.health().clean()) std::cerr << "something was refused, dropped or not made\n";
 //
+// After a solve it also holds each factor kind's χ²/dim at the estimate (consistency.hpp), and
+// describe() names a kind that disagrees with the rest of the model (χ²/dim > 9: a frame mix-up).
+//
 // Invariants: statuses[s] counts the calls of process<>() on that processor that returned s (the
 // Problem counts them, so every processor is covered); stats are the processor's own
 // (processor.hpp), zero for a processor that keeps none.
 #pragma once
 
 #include <wolfpack/motion/status.hpp>
+#include <wolfpack/problem/consistency.hpp>
 #include <wolfpack/problem/processor.hpp>
 
 #include <array>
 #include <cstddef>
+#include <cstdio>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -41,6 +46,8 @@ struct ProcessorHealth {
 
 struct Health {
   std::vector<ProcessorHealth> processors;
+  /// After a solve: each factor kind's χ²/dim at the estimate (consistency.hpp); empty before one.
+  std::vector<FactorConsistency> factors;
   std::size_t unused() const {
     std::size_t n = 0;
     for (const ProcessorHealth& p : processors) n += p.unused();
@@ -64,6 +71,23 @@ inline std::string describe(const Health& h) {
     if (!why.empty()) out += " (" + why + ")";
     out += "; late " + std::to_string(p.stats.late) + ", factors not made " + std::to_string(p.stats.invalid_factors) +
            ", restarts " + std::to_string(p.stats.restarts) + "\n";
+  }
+  if (!h.factors.empty()) {
+    out += "  factors after the last solve:";
+    for (const FactorConsistency& c : h.factors) {
+      char chi[32];
+      std::snprintf(chi, sizeof chi, "%.3g", c.chi2PerDim());
+      out += " " + c.factor + " " + std::to_string(c.count) + " (chi2/dim " + chi + ")";
+    }
+    out += "\n";
+    for (const FactorConsistency& c : h.factors) {
+      if (!c.disagrees()) continue;
+      char chi[32];
+      std::snprintf(chi, sizeof chi, "%.3g", c.chi2PerDim());
+      out += "  DISAGREEMENT: " + c.factor + " factors have chi2/dim " + chi +
+             " > 9 at the estimate: they disagree with the rest of the model (a stream in another frame or unit, "
+             "a noise model too optimistic, a wrong calibration?)\n";
+    }
   }
   return out;
 }

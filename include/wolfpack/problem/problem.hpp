@@ -299,6 +299,7 @@ class Problem {
     [&]<std::size_t... P>(std::index_sequence<P...>) {
       (h.processors.push_back(processorHealth<P>()), ...);
     }(std::make_index_sequence<kNumProcessors>{});
+    if (solves_written_ > 0) h.factors = factorConsistency(tree_);
     return h;
   }
   Manager& manager() { return manager_; }
@@ -510,6 +511,7 @@ class Problem {
   }
 
   void notifySolved() {
+    ++solves_written_;
     [&]<std::size_t... P>(std::index_sequence<P...>) {
       (static_cast<void>(solvedHook<P>()), ...);
     }(std::make_index_sequence<kNumProcessors>{});
@@ -528,6 +530,7 @@ class Problem {
   Backend backend_;
   tree::Handle<FrameT> first_frame_;
   std::size_t keyframes_made_ = 0;
+  std::size_t solves_written_ = 0;  // estimates written back (health() reports the factors after one)
   bool started_ = false;
   std::array<std::array<std::size_t, motion::kStatusCount>, kNumProcessors> statuses_{};  // health()
 };
