@@ -18,6 +18,18 @@ option(WOLFPACK_FIRMWARE_CHECKS "Cross-compile and run the Cortex-M4F checks (ne
 option(WOLFPACK_UNIT_TESTS "With WOLFPACK_BUILD_TESTS: build the unit tests (tests/<layer>/, plugins/*/tests/)" ON)
 option(WOLFPACK_FUZZ "Build the libFuzzer harnesses in fuzz/ (needs clang)" OFF)
 option(WOLFPACK_CHECK_HEADERS "Compile every public header alone (tests/headers)" ON)
+# -march=native for everything this build compiles for the host (the firmware checks cross-compile
+# with their own flags): the benchmarks' second column (issue 13). GCC 12 raises a false
+# -Wmaybe-uninitialized inside its own avx512fintrin.h once AVX-512 is on (GCC PR 105593: the
+# intrinsics' deliberately undefined merge operand), which -Werror made a failed build: that
+# warning is off in such a build (the default build keeps it).
+option(WOLFPACK_NATIVE "Compile for this machine's CPU (-march=native)" OFF)
+if(WOLFPACK_NATIVE)
+  add_compile_options(-march=native)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+endif()
 # Sanitizers for the test targets: address,undefined (CI) or thread (for the multi-threaded parts, later).
 set(WOLFPACK_SANITIZE "" CACHE STRING "Sanitizers for the tests: empty, address, undefined, address,undefined or thread")
 set_property(CACHE WOLFPACK_SANITIZE PROPERTY STRINGS "" address undefined "address,undefined" thread)

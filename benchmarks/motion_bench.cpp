@@ -11,6 +11,9 @@
 //   imu_dense15_heap: an external-style baseline — the same IMU Jacobians, then a heap-allocated
 //     (Eigen::MatrixXd) 15×15 covariance propagation P ← F P Fᵀ + G Q Gᵀ over (Δ, b) per sample and a
 //     heap 9×6 bias-Jacobian update, as GTSAM's combined IMU factor does; no buffer.
+// Every stream, factor and query also prints "flop": the scalar arithmetic of one sample (one
+// call), counted by running the same code on bench::Counted (flop_count.hpp), and "flop/s" at the
+// measured time — the distance to the machine's limit (this VM exposes no hardware counters).
 // Factor ("factor/imu/…"): one MotionFactor<Imu<double>>::residual, with all four Jacobians or none.
 // Queries ("query/imu/…"): x_i ⊞ Δ̄ (state(x)) and the buffered-time query state(x, t, out) (binary
 // search in a full buffer, then ⊞).
@@ -20,6 +23,8 @@
 #include <wolfpack/motion/models/odom3d.hpp>
 #include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
+
+#include "flop_count.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -159,11 +164,35 @@ struct ImuGeneric : motion::Imu<S> {
 };
 static_assert(!motion::HasFusedStep<ImuGeneric<double>> && motion::HasFusedStep<motion::Imu<double>>);
 
+// --- the arithmetic of a sample ---
+
+using bench::Counted;
+
+/// Scalar operations per integrated sample: the first 200 samples of the stream on Counted.
+template <template <class> class M, Track kTrack, class Data>
+double flopsPerSample(const M<Counted>& model, const Stream<Data>& stream, const typename M<Counted>::Calib& calib) {
+  auto pre = std::make_unique<motion::Preintegrator<M, Counted, 256, kTrack>>(model);
+  pre->reset(stream.t0, calib);
+  constexpr int n = 200;
+  bench::flops() = 0;
+  for (int k = 0; k < n; ++k) {
+    if (pre->integrate(stream.samples[k].t, stream.samples[k].u.template cast<Counted>()) != motion::Status::kOk) return 0;
+  }
+  return double(bench::flops()) / n;
+}
+
+/// "flop" (per sample or call) and "flop/s" (at the measured rate) beside the time.
+void reportFlops(benchmark::State& state, double flop, double calls_per_iteration) {
+  if (flop <= 0) return;
+  state.counters["flop"] = flop;
+  state.counters["flop/s"] = benchmark::Counter(flop * calls_per_iteration, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 // --- the stream benchmark ---
 
 template <class Pre, class Data>
 void runStream(benchmark::State& state, const typename Pre::Model& model, const Stream<Data>& stream,
-               const typename Pre::Calib& calib) {
+               const typename Pre::Calib& calib, double flop = 0) {
   auto pre = std::make_unique<Pre>(model);
   for (auto _ : state) {
     pre->reset(stream.t0, calib);
@@ -186,6 +215,7 @@ void runStream(benchmark::State& state, const typename Pre::Model& model, const 
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(kSamples));
   state.counters["per_sample"] = benchmark::Counter(double(kSamples), benchmark::Counter::kIsIterationInvariantRate |
                                                                           benchmark::Counter::kInvert);
+  reportFlops(state, flop, double(kSamples));
 }
 
 template <template <class> class M, class S, Track kTrack>
@@ -193,11 +223,14 @@ using Pre = motion::Preintegrator<M, S, kCapacity, kTrack>;
 
 template <Track kTrack>
 void StreamImu(benchmark::State& s) {
-  runStream<Pre<motion::Imu, double, kTrack>>(s, imuModel<double>(), imuStream(), imuBias<double>());
+  runStream<Pre<motion::Imu, double, kTrack>>(s, imuModel<double>(), imuStream(), imuBias<double>(),
+                                              flopsPerSample<motion::Imu, kTrack>(imuModel<Counted>(), imuStream(), imuBias<Counted>()));
 }
 template <Track kTrack>
 void StreamImuBodyFrame(benchmark::State& s) {
-  runStream<Pre<motion::Imu, double, kTrack>>(s, imuModel<double>(false), imuStream(), imuBias<double>());
+  runStream<Pre<motion::Imu, double, kTrack>>(
+      s, imuModel<double>(false), imuStream(), imuBias<double>(),
+      flopsPerSample<motion::Imu, kTrack>(imuModel<Counted>(false), imuStream(), imuBias<Counted>()));
 }
 template <Track kTrack>
 void StreamImuFloat(benchmark::State& s) {
@@ -205,25 +238,32 @@ void StreamImuFloat(benchmark::State& s) {
 }
 template <Track kTrack>
 void StreamImuGeneric(benchmark::State& s) {
-  runStream<Pre<ImuGeneric, double, kTrack>>(s, ImuGeneric<double>(imuModel<double>().params()), imuStream(),
-                                             imuBias<double>());
+  runStream<Pre<ImuGeneric, double, kTrack>>(
+      s, ImuGeneric<double>(imuModel<double>().params()), imuStream(), imuBias<double>(),
+      flopsPerSample<ImuGeneric, kTrack>(ImuGeneric<Counted>(imuModel<Counted>().params()), imuStream(), imuBias<Counted>()));
 }
 template <Track kTrack>
 void StreamOdom2d(benchmark::State& s) {
-  runStream<Pre<motion::Odom2d, double, kTrack>>(s, motion::Odom2d<double>(), odom2dStream(), {});
+  runStream<Pre<motion::Odom2d, double, kTrack>>(s, motion::Odom2d<double>(), odom2dStream(), {},
+                                                 flopsPerSample<motion::Odom2d, kTrack>(motion::Odom2d<Counted>(), odom2dStream(), {}));
 }
 template <Track kTrack>
 void StreamOdom2dTwist(benchmark::State& s) {
-  runStream<Pre<motion::Odom2dTwist, double, kTrack>>(s, motion::Odom2dTwist<double>(), twistStream(), {});
+  runStream<Pre<motion::Odom2dTwist, double, kTrack>>(
+      s, motion::Odom2dTwist<double>(), twistStream(), {},
+      flopsPerSample<motion::Odom2dTwist, kTrack>(motion::Odom2dTwist<Counted>(), twistStream(), {}));
 }
 template <Track kTrack>
 void StreamOdom3d(benchmark::State& s) {
-  runStream<Pre<motion::Odom3d, double, kTrack>>(s, motion::Odom3d<double>(), odom3dStream(), {});
+  runStream<Pre<motion::Odom3d, double, kTrack>>(s, motion::Odom3d<double>(), odom3dStream(), {},
+                                                 flopsPerSample<motion::Odom3d, kTrack>(motion::Odom3d<Counted>(), odom3dStream(), {}));
 }
 template <Track kTrack>
 void StreamDiffDrive(benchmark::State& s) {
-  runStream<Pre<motion::DiffDrive, double, kTrack>>(s, motion::DiffDrive<double>(), wheelStream(),
-                                                    Eigen::Vector3d(0.1, 0.1, 0.5));
+  runStream<Pre<motion::DiffDrive, double, kTrack>>(
+      s, motion::DiffDrive<double>(), wheelStream(), Eigen::Vector3d(0.1, 0.1, 0.5),
+      flopsPerSample<motion::DiffDrive, kTrack>(motion::DiffDrive<Counted>(), wheelStream(),
+                                                Eigen::Vector3d(0.1, 0.1, 0.5).cast<Counted>()));
 }
 
 /// The external-style baseline: fixed-size model Jacobians, then dense heap products over 15 states.
@@ -329,6 +369,18 @@ void FactorImu(benchmark::State& state) {
   const FactorInputs in(pre);
   F::J_res_state J_xi, J_xj;
   F::J_res_calib J_ci, J_cj;
+  {  // the arithmetic of one call, on Counted
+    using FC = motion::MotionFactor<motion::Imu<Counted>>;
+    const FC fc = f.cast(imuModel<Counted>());
+    FC::J_res_state Jc_xi, Jc_xj;
+    FC::J_res_calib Jc_ci, Jc_cj;
+    const auto xi = in.x_i[0].cast<Counted>(), xj = in.x_j[0].cast<Counted>();
+    const Eigen::Matrix<Counted, 6, 1> bi = in.b_i[0].cast<Counted>(), bj = in.b_j[0].cast<Counted>();
+    bench::flops() = 0;
+    if (kJac) benchmark::DoNotOptimize(fc.residual(xi, xj, bi, bj, &Jc_xi, &Jc_xj, &Jc_ci, &Jc_cj));
+    else benchmark::DoNotOptimize(fc.residual(xi, xj, bi, bj));
+  }
+  const double flop = double(bench::flops());
   int i = 0;
   for (auto _ : state) {
     const int k = i++ & 15;
@@ -342,16 +394,24 @@ void FactorImu(benchmark::State& state) {
       benchmark::DoNotOptimize(J_cj);
     }
   }
+  reportFlops(state, flop, 1.0);
 }
 
 void QueryImuLast(benchmark::State& state) {
   const ImuPre& pre = fullImuBuffer();
   const FactorInputs in(pre);
+  const motion::Imu<Counted> model = imuModel<Counted>();
+  const auto D = pre.delta().cast<Counted>();
+  const auto x0 = in.x_i[0].cast<Counted>();
+  bench::flops() = 0;
+  benchmark::DoNotOptimize(model.plus(x0, D, Counted(pre.duration())));  // what state(x) computes
+  const double flop = double(bench::flops());
   int i = 0;
   for (auto _ : state) {
     auto x = pre.state(in.x_i[i++ & 15]);
     benchmark::DoNotOptimize(x);
   }
+  reportFlops(state, flop, 1.0);
 }
 
 void QueryImuAtTime(benchmark::State& state) {

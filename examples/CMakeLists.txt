@@ -57,6 +57,10 @@ if(TARGET imu_gnss AND WOLFPACK_BUILD_TESTS)
            COMMAND imu_gnss --quiet --fixes ${_bad}/fixes_outside_imu.csv)
   add_test(NAME "examples: imu_gnss refuses a fix file with no fix" COMMAND imu_gnss --quiet --fixes ${_bad}/fixes_empty.csv)
   add_test(NAME "examples: imu_gnss refuses a fix rate whose period rounds to 0 ns" COMMAND imu_gnss --quiet --rate 1e10)
+  # An outage at 1e300 s overflowed int64 stamps (undefined); saturated, it lies after the data.
+  add_test(NAME "examples: imu_gnss with an outage at 1e300 s runs as without one" COMMAND imu_gnss --quiet --outage 1e300,1)
+  set_tests_properties("examples: imu_gnss with an outage at 1e300 s runs as without one" PROPERTIES
+    PASS_REGULAR_EXPRESSION "leaving the window: +RMSE 0\\.0[0-9]")
   set_tests_properties("examples: imu_gnss refuses fixes that all lie outside the IMU's span" PROPERTIES
     PASS_REGULAR_EXPRESSION "none of the 2 fixes lies in the IMU's span")
   set_tests_properties("examples: imu_gnss refuses a fix file with no fix" PROPERTIES

@@ -319,6 +319,9 @@ TEST_CASE("motion: bad samples are refused with a status and change nothing", "[
   const Pre full_before = full;
   CHECK(full.integrate(stampOf(65, Fx::dt), u) == motion::Status::kBufferFull);
   requireSame(full, full_before);
+  // Full is what the buffer is, whatever the sample: a late one says so too (issue 14: it said kGap).
+  CHECK(full.integrate(stampOf(64, Fx::dt) + Duration::fromSeconds(10.0), u) == motion::Status::kBufferFull);
+  requireSame(full, full_before);
 }
 
 TEST_CASE("motion: a sample's reported covariance is its delta's, and a bad one is refused", "[motion][preintegrator]") {

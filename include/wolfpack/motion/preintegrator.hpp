@@ -192,8 +192,8 @@ class Preintegrator {
     const TimeStamp t_last = last();
     if (t < t_last) return Status::kOutOfOrder;
     if (t == t_last) return Status::kDuplicate;
+    if (size_ == Capacity) return Status::kBufferFull;  // before kGap: a full buffer is the cause to report
     if (t - t_last > params_.max_gap) return Status::kGap;
-    if (size_ == Capacity) return Status::kBufferFull;
     step(S((t - t_last).seconds()), u);
     buffer_[size_++] = Entry{t, u, delta_};
     return Status::kOk;
