@@ -359,8 +359,8 @@ TEST_CASE("motion: a sample's reported covariance is its delta's, and a bad one 
   }
 }
 
-TEMPLATE_TEST_CASE("motion: the reported-covariance fused step equals the generic one", "[motion][preintegrator]",
-                   ModelTag<motion::Odom2dWithCovariance>, ModelTag<motion::Odom3dWithCovariance>) {
+TEMPLATE_TEST_CASE("motion: the fused steps of odom3d and of reported covariances equal the generic one", "[motion][preintegrator]",
+                   ModelTag<motion::Odom3d>, ModelTag<motion::Odom2dWithCovariance>, ModelTag<motion::Odom3dWithCovariance>) {
   using Fx = typename TestType::Fx;
   const auto m = Fx::template model<double>();
   using M = std::decay_t<decltype(m)>;

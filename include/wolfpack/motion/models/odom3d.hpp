@@ -5,6 +5,7 @@
 // frame; δ = (dp, Exp(dθ)); noise from OdometryNoise, WOLF's displacement-proportional model
 // (minimum variances plus factors on distance and angle).
 //   (p, R) ∘ (δp, δR) = (p + R δp, R δR);  ⊞ is the same; ⊟ its inverse.
+// A fused step() propagates the covariance on 3×3 blocks (the tests compare it with the generic one).
 //
 // WARNING
 //  * Increments, not rates: dt is not used.
@@ -99,6 +100,33 @@ class Odom3d {
       J_j->template block<3, 3>(0, 0) = Rt;
     }
     return D;
+  }
+  /// The fused step, on 3×3 blocks: with B = J_Δδ J_δv = diag(R, Jr) and Q_u = diag(σ_d² I, σ_r² I),
+  /// Q ← J_A Q J_Aᵀ + diag(σ_d² I, σ_r² Jr Jrᵀ), J_A = [I, M; 0, E], M = −R[δp]×, E = δRᵀ:
+  ///   Q_pp ← Q_pp + M Q_rp + (Q_pr + M Q_rr) Mᵀ,  Q_pr ← (Q_pr + M Q_rr) Eᵀ,  Q_rr ← E Q_rr Eᵀ.
+  /// The generic step forms the dense 6 × 6 products (2.7 kflop against these 0.8).
+  void step(Delta& D, typename T_::DeltaCov* Q, typename T_::CalibJac*, const Data& u, const Calib&, S) const {
+    using Vec3 = Eigen::Matrix<S, 3, 1>;
+    const Vec3 dp = u.template head<3>();
+    Mat3 Jr;
+    const lie::SO3<S> dR = lie::SO3<S>::exp(u.template tail<3>(), Q ? &Jr : nullptr);
+    const Mat3 R = D.R.rotation();
+    if (Q) {
+      const Mat3 M = -R * lie::detail::skew(dp);
+      const Mat3 Et = dR.rotation();  // E = δRᵀ
+      const Mat3 Q_pr = Q->template block<3, 3>(0, 3), Q_rr = Q->template block<3, 3>(3, 3);
+      const Mat3 T = Q_pr + M * Q_rr;
+      const S d = dp.norm(), a = u.template tail<3>().norm();
+      Mat3 pp = Q->template block<3, 3>(0, 0) + M * Q_pr.transpose() + T * M.transpose();
+      pp.diagonal().array() += noise_.dispVar(d);
+      const Mat3 pr = T * Et;
+      const Mat3 rr = Et.transpose() * Q_rr * Et + noise_.rotVar(d, a) * (Jr * Jr.transpose());
+      Q->template block<3, 3>(0, 0) = pp;
+      Q->template block<3, 3>(0, 3) = pr;
+      Q->template block<3, 3>(3, 0) = pr.transpose();
+      Q->template block<3, 3>(3, 3) = rr;
+    }
+    D = Delta(D.p + R * dp, D.R.compose(dR));
   }
   typename T_::DataCov dataCovariance(const Data& u, S) const {
     const S d = u.template head<3>().norm(), a = u.template tail<3>().norm();
