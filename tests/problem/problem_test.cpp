@@ -134,11 +134,65 @@ TEST_CASE("problem: hello world — odometry keyframes, range-bearing joins them
   CHECK(poses.front().t < poses.back().t);
   REQUIRE(map.size() == 5);
   for (const auto& [id, p] : map) CHECK((p - w.landmarks[static_cast<std::size_t>(id)]).norm() < 1e-6);
+  // state(t) inside the window, between two older keyframes (issue 11): from the interval's samples
+  // and both keyframes' estimates; the odometry is exact here, so it is the truth at the sample.
+  for (const double t : {0.05, 2.35, 5.0, 7.99, 9.3}) {
+    motion::Pose2<double> x_past;
+    REQUIRE(est.state(at(t), x_past));
+    const double t_sample = std::floor(t * 10.0 + 1e-9) / 10.0;  // odometry at 10 Hz: the sample at or before t
+    INFO("t " << t);
+    CHECK((x_past.p - World::pose(t_sample).p).norm() < 1e-6);
+    CHECK(std::abs(x_past.R.minus(World::pose(t_sample).R)[0]) < 1e-6);
+  }
+  motion::Pose2<double> before_start;
+  CHECK_FALSE(est.state(at(-1.0), before_start));  // before the first keyframe
   // state(t) between keyframes: last keyframe ⊞ the odometry since.
   est.process<"odom">(at(10.05), World::increment(10.0, 10.05));
   motion::Pose2<double> x;
   REQUIRE(est.state(at(10.05), x));
   CHECK((x.p - World::pose(10.05).p).norm() < 1e-6);
+}
+
+// Issue 11, item 6: state(t) anywhere in the window. With odometry 3 % long and pose fixes of 0.1 mm
+// at the keyframes, the keyframes sit at the truth, 1.5 cm from dead reckoning each; between two of
+// them state(t) follows the odometry from the older one and meets both estimates (the misfit is
+// shared by time).
+TEST_CASE("problem: state(t) between older keyframes meets both keyframes' estimates") {
+  Estimator est(hello::params(false));
+  est.process<"odom">(at(0.0), Eigen::Vector3d::Zero());
+  PoseMeasurement<Space2d> fix;
+  fix.covariance = 1e-8 * Eigen::Matrix3d::Identity();
+  for (int k = 1; k <= 100; ++k) {
+    const double t0 = 0.1 * (k - 1), t1 = 0.1 * k;
+    REQUIRE(est.process<"odom">(at(t1), Eigen::Vector3d(World::increment(t0, t1) * 1.03)) == motion::Status::kOk);
+    if (k % 10 == 0) {
+      fix.p = World::pose(t1).p;
+      fix.R = World::pose(t1).R;
+      REQUIRE(est.process<"fix">(at(t1), fix) == motion::Status::kOk);
+    }
+  }
+  REQUIRE(est.solve().solved);
+  std::vector<std::pair<double, motion::Pose2<double>>> keyframes;
+  for (const auto& [ns, h] : est.tree().trajectory()) {
+    const auto& b = est.tree().frame(h)->blocks.state;
+    keyframes.emplace_back(TimeStamp::fromNanoseconds(ns).seconds(),
+                           motion::Pose2<double>(b.get<key::P>().coeffs(), b.get<key::O>().value()));
+  }
+  REQUIRE(keyframes.size() == 11);
+  for (std::size_t i = 0; i + 1 < keyframes.size(); ++i) {
+    const auto& [t_i, x_i] = keyframes[i];
+    const auto& [t_j, x_j] = keyframes[i + 1];
+    INFO("keyframes at " << t_i << " and " << t_j << " s");
+    motion::Pose2<double> a, b, mid;
+    REQUIRE(est.state(at(t_i), a));
+    CHECK(a.minus(x_i).norm() < 1e-12);  // at the keyframe: its estimate
+    REQUIRE(est.state(at(t_j - 0.01), b));  // the last sample before t_j: one sample short of x_j
+    const double step = World::increment(t_j - 0.1, t_j).head<2>().norm() * 1.03;
+    CHECK((b.p - x_j.p).norm() < 1.5 * step);
+    REQUIRE(est.state(at(0.5 * (t_i + t_j)), mid));  // near the truth in between, as the keyframes are
+    // Dead reckoning alone from x_i would be 1.5 % of 0.5 m (7.5 mm) off at mid-interval.
+    CHECK((mid.p - World::pose(std::floor(5.0 * (t_i + t_j) + 1e-9) / 10.0).p).norm() < 0.002);
+  }
 }
 
 // Issue 11: the covariance was one block's marginal only. The joint covariance of several blocks

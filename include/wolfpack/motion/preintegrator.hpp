@@ -237,6 +237,10 @@ class Preintegrator {
     return Status::kOk;
   }
 
+  /// Sample k of the buffer (k < size()): its stamp and Δ̄ from the origin to it.
+  TimeStamp sampleTime(std::size_t k) const { return buffer_[k].t; }
+  const Delta& sampleDelta(std::size_t k) const { return buffer_[k].delta; }
+
   /// x_t = x_origin ⊞ Δ̄_origin,t (at the last sample stamped at or before t).
   [[nodiscard]] Status state(const State& x_origin, TimeStamp t, State& out) const {
     Delta D;

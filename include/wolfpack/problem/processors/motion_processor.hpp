@@ -14,7 +14,10 @@
 //     one later than the newest sample waits until the data reaches it; one older than the origin
 //     cannot be joined any more (the frames between are already linked) and is counted as late;
 //   * initialGuess/state: x_t = x_origin ⊞ Δ̄_origin,t, with x_origin read from the tree (the latest
-//     estimate), so state(t) answers at sensor rate;
+//     estimate), so state(t) answers at sensor rate; for t between two older keyframes of the
+//     window, x_i ⊞ Δ̄_i(t) from that interval's kept samples, moved by the time share of the
+//     interval's misfit to x_j, so that it meets both estimates (each closed interval keeps its
+//     samples' stamps and deltas while both its keyframes are in the tree);
 //   * Params::hold: a sample's rate covers (t_k−1, t_k] (kBackward, the pre-integrator's convention:
 //     an IMU's sample) or (t_k, t_k+1] (kForward: a command held until the next one, MRCLAM's);
 //   * after a solve, a calibration that moved by more than Params::reintegration_threshold
@@ -35,6 +38,10 @@
 //  * The sensor policy must declare the calibration key: in DynamicKeys for a dynamic calibration
 //    (IMU bias: key::ImuBias), in StaticKeys for a static one (DiffDrive: key::Intrinsics<3>).
 //  * The buffer has a fixed Capacity: the processor votes for a keyframe before it is full.
+//  * state(t) inside an older interval uses the deltas integrated with that interval's calibration
+//    guess: a calibration that moved since is corrected only through the misfit share (exact at
+//    both keyframes, first order between). A keyframe thinned out by DualRateWindow ends the answers
+//    in its two intervals.
 #pragma once
 
 #include <wolfpack/factor/motion_factor_blocks.hpp>
@@ -53,7 +60,11 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <deque>
+#include <iterator>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace wolfpack {
 
@@ -139,11 +150,16 @@ class MotionProcessor {
     return true;
   }
 
-  /// x_t = x_origin ⊞ Δ̄ at the last sample at or before t (the newest one for t beyond it).
+  /// x_t: in the live buffer, x_origin ⊞ Δ̄ at the last sample at or before t (the newest one for
+  /// t beyond it); between two older keyframes i, j of the window, x_i ⊞ Δ̄_i(t) at the last sample
+  /// at or before t, moved by the share α = (t_s − t_i)/(t_j − t_i) of the interval's misfit
+  /// x_j ⊟ (x_i ⊞ Δ̄_ij) — so it meets both keyframes' estimates. False before the first keyframe,
+  /// or where a keyframe of the interval left the window.
   template <class Ctx>
   bool state(const Ctx& ctx, TimeStamp t, State& out) const {
     const auto* f = origin_frame_.null() ? nullptr : ctx.frame(origin_frame_);
     if (!f) return false;
+    if (t < pre_.origin()) return pastState(ctx, t, out);
     const State x_origin = readState(*f);
     if (t >= pre_.last()) {
       out = pre_.state(x_origin);
@@ -307,6 +323,42 @@ class MotionProcessor {
     pre_.reset(t, c);
   }
 
+  // A closed interval's samples (stamp, Δ̄ from its origin), for state(t) inside the window.
+  struct PastInterval {
+    tree::NodeRef from, to;
+    TimeStamp t_from, t_to;
+    std::vector<std::pair<TimeStamp, typename Model::Delta>> samples;
+    typename Model::Delta delta;  // Δ̄ over the whole interval
+  };
+
+  template <class Ctx>
+  void remember(Ctx& ctx, tree::NodeRef frame, TimeStamp t, const Preintegrator& buffer) {
+    std::erase_if(past_, [&](const PastInterval& p) { return !ctx.tree().exists(p.from) || !ctx.tree().exists(p.to); });
+    PastInterval p{origin_frame_, frame, buffer.origin(), t, {}, buffer.delta()};
+    p.samples.reserve(buffer.size());
+    for (std::size_t k = 0; k < buffer.size(); ++k) p.samples.emplace_back(buffer.sampleTime(k), buffer.sampleDelta(k));
+    past_.push_back(std::move(p));
+  }
+
+  template <class Ctx>
+  bool pastState(const Ctx& ctx, TimeStamp t, State& out) const {
+    const auto it = std::upper_bound(past_.begin(), past_.end(), t, [](TimeStamp a, const PastInterval& p) { return a < p.t_to; });
+    if (it == past_.end() || t < it->t_from) return false;
+    const auto* fi = ctx.frame(it->from);
+    const auto* fj = ctx.frame(it->to);
+    if (!fi || !fj) return false;
+    const State x_i = readState(*fi), x_j = readState(*fj);
+    const double T = (it->t_to - it->t_from).seconds();
+    const auto s = std::upper_bound(it->samples.begin(), it->samples.end(), t,
+                                    [](TimeStamp a, const auto& e) { return a < e.first; });
+    const TimeStamp t_s = s == it->samples.begin() ? it->t_from : std::prev(s)->first;
+    const typename Model::Delta D = s == it->samples.begin() ? Model::Delta::identity() : std::prev(s)->second;
+    const double alpha = T > 0 ? (t_s - it->t_from).seconds() / T : 0.0;
+    const auto misfit = x_j.minus(params_.model.plus(x_i, it->delta, T));
+    out = params_.model.plus(x_i, D, (t_s - it->t_from).seconds()).plus(alpha * misfit);
+    return true;
+  }
+
   // Ends the buffer at keyframe `frame` (t): split inside the buffer, else the whole buffer.
   template <class Ctx>
   void closeAt(Ctx& ctx, tree::NodeRef frame, TimeStamp t) {
@@ -317,6 +369,7 @@ class MotionProcessor {
     }
     const bool whole = t + timeTolerance() >= pre_.last();
     if (whole) {
+      remember(ctx, frame, t, pre_);
       emit(ctx, frame, t, pre_.result());
       pre_.reset(pre_.last(), pre_.calibration());
     } else {
@@ -325,6 +378,7 @@ class MotionProcessor {
         return;
       }
       ++stats_.splits;
+      remember(ctx, frame, t, scratch_);
       // The split shares the sample spanning t: x_origin ⊞ Δ(first part) is a better guess at t
       // than the state at the sample before it, and the new keyframe is not in the solver yet.
       if (auto* f = ctx.frame(frame); f && ctx.frameHandle(frame) == ctx.tree().lastFrame())
@@ -374,6 +428,7 @@ class MotionProcessor {
     Data u;
   };
   std::optional<Held> held_;  // MotionHold::kForward: the sample whose interval is still open
+  std::deque<PastInterval> past_;  // the window's closed intervals, oldest first (state(t))
   ProcessorStats stats_;
 };
 
