@@ -162,8 +162,11 @@ struct ModelTag {
 };
 
 using AllModels = std::tuple<ModelTag<motion::Imu>, ModelTag<motion::Odom2d>, ModelTag<motion::Odom2dTwist>,
-                             ModelTag<motion::Odom3d>, ModelTag<motion::DiffDrive>,
-                             ModelTag<motion::Odom2dWithCovariance>, ModelTag<motion::Odom3dWithCovariance>>;
+                             ModelTag<motion::Odom3d>, ModelTag<motion::DiffDrive>>;
+// Not in AllModels: Odom2dWithCovariance / Odom3dWithCovariance. Their kinematics are Odom2d's and
+// Odom3d's (forwarded), and every generic test on them (autodiff over 9- and 27-row data) cost ~1 min
+// of sanitizer compile; preintegrator_test.cpp checks what they add (the one-sample covariance is
+// Σ_δ, the fused step equals the generic one, a bad Σ is refused, a split shares Σ by time).
 
 /// The scalar of a generic lambda's argument (double, or a ceres::Jet in autodiff checks).
 template <class X>
