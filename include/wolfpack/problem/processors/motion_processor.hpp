@@ -329,12 +329,13 @@ class MotionProcessor {
     TimeStamp t_from, t_to;
     std::vector<std::pair<TimeStamp, typename Model::Delta>> samples;
     typename Model::Delta delta;  // Δ̄ over the whole interval
+    double duration = 0;          // [s] of the buffer (its last sample may be within tolerance of t_to)
   };
 
   template <class Ctx>
   void remember(Ctx& ctx, tree::NodeRef frame, TimeStamp t, const Preintegrator& buffer) {
     std::erase_if(past_, [&](const PastInterval& p) { return !ctx.tree().exists(p.from) || !ctx.tree().exists(p.to); });
-    PastInterval p{origin_frame_, frame, buffer.origin(), t, {}, buffer.delta()};
+    PastInterval p{origin_frame_, frame, buffer.origin(), t, {}, buffer.delta(), buffer.duration()};
     p.samples.reserve(buffer.size());
     for (std::size_t k = 0; k < buffer.size(); ++k) p.samples.emplace_back(buffer.sampleTime(k), buffer.sampleDelta(k));
     past_.push_back(std::move(p));
@@ -348,7 +349,7 @@ class MotionProcessor {
     const auto* fj = ctx.frame(it->to);
     if (!fi || !fj) return false;
     const State x_i = readState(*fi), x_j = readState(*fj);
-    const double T = (it->t_to - it->t_from).seconds();
+    const double T = it->duration;  // the motion factor's: x_j ≈ x_i ⊞ Δ̄ over the buffer's span
     const auto s = std::upper_bound(it->samples.begin(), it->samples.end(), t,
                                     [](TimeStamp a, const auto& e) { return a < e.first; });
     const TimeStamp t_s = s == it->samples.begin() ? it->t_from : std::prev(s)->first;
