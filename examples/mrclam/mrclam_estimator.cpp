@@ -147,10 +147,7 @@ RunResult run(const io::MrclamDataset& data, const RunOptions& o) {
   }, robot.odometry, io::groups(robot.sightings));
   solve();
   r.seconds_total = std::chrono::duration<double>(Clock::now() - w0).count();
-  for (const auto& k : tree::keyframeEstimates(est.tree())) {  // those still in the window
-    r.trajectory[k.t.ns()] = Eigen::Vector3d(k.state.get<key::P>().coeffs().x(), k.state.get<key::P>().coeffs().y(),
-                                             k.state.get<key::O>().angle());
-  }
+  for (const auto& [ns, h] : est.tree().trajectory()) keep(*est.tree().frame(h));  // those still in the window
   for (const auto& l : tree::landmarkEstimates<PointLandmark2d>(est.tree()))  // the window keeps every one
     landmarks[l.id] = l.state.get<key::P>().coeffs();
   r.keyframes = est.keyframesMade();

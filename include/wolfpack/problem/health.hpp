@@ -73,19 +73,20 @@ inline std::string describe(const Health& h) {
            ", restarts " + std::to_string(p.stats.restarts) + "\n";
   }
   if (!h.factors.empty()) {
+    const auto text = [](double v) {
+      char s[32];
+      std::snprintf(s, sizeof s, "%.3g", v);
+      return std::string(s);
+    };
     out += "  factors after the last solve:";
-    for (const FactorConsistency& c : h.factors) {
-      char chi[32];
-      std::snprintf(chi, sizeof chi, "%.3g", c.chi2PerDim());
-      out += " " + c.factor + " " + std::to_string(c.count) + " (chi2/dim " + chi + ")";
-    }
+    for (const FactorConsistency& c : h.factors)
+      out += " " + c.factor + " " + std::to_string(c.count) + " (chi2/dim " + text(c.chi2PerDim()) + ")";
     out += "\n";
     for (const FactorConsistency& c : h.factors) {
       if (!c.disagrees()) continue;
-      char chi[32];
-      std::snprintf(chi, sizeof chi, "%.3g", c.chi2PerDim());
-      out += "  DISAGREEMENT: " + c.factor + " factors have chi2/dim " + chi +
-             " > 9 at the estimate: they disagree with the rest of the model (a stream in another frame or unit, "
+      out += "  DISAGREEMENT: " + c.factor + " factors have chi2/dim " + text(c.chi2PerDim()) + " > " +
+             text(FactorConsistency::kDisagreement) +
+             " at the estimate: they disagree with the rest of the model (a stream in another frame or unit, "
              "a noise model too optimistic, a wrong calibration?)\n";
     }
   }
