@@ -24,7 +24,8 @@
 #       (defaults RTOL 1e-4, ATOL 1e-5). Lines starting with '#' are notes (instruction counts, …)
 #       and are printed but not compared. ICOUNT runs QEMU with `-icount shift=0` and defines
 #       WOLFPACK_FW_ICOUNT=1 so the program may report instructions (firmware/wolfpack_fw.h).
-#       TIMEOUT (default 60 s) bounds each run. Label: firmware.
+#       TIMEOUT (default 60 s) bounds each run. Label: firmware. Sets <name>_ELF like the above; the run's
+#       output is kept in <name>.fw/qemu.out.
 #
 # When WOLFPACK_FIRMWARE_CHECKS is OFF or the tools are missing, the two functions do nothing, so
 # callers need no guard. WOLFPACK_FIRMWARE_ENABLED tells which case holds.
@@ -59,8 +60,14 @@ endif()
 
 # The target, exactly as docs/conventions.md states it (+ section GC so sizes count what is used).
 set(WOLFPACK_FIRMWARE_ARCH_FLAGS -mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16)
+# Optimization: -O2 with Eigen's EIGEN_STRONG_INLINE made always_inline. GCC's inliner, alone, leaves
+# Eigen's per-coefficient kernels (assignCoeff, evalTo, ...) as calls at -Os and at -O2: one IMU sample
+# with covariance costs 12,976 instructions at -Os and 3,152 at -O2 that way, 3,035 and 1,913 with the
+# forced inlining (docs/firmware.md has the table). Eigen leaves the macro to the user (#ifndef).
+set(WOLFPACK_FIRMWARE_OPT_FLAGS -O2 "-DEIGEN_STRONG_INLINE=__attribute__((always_inline)) inline"
+  CACHE STRING "Optimization flags of the firmware builds (a ;-list)")
 # -Wno-psabi: silences GCC's note that the AAPCS passing of some Eigen types changed in GCC 7.1.
-set(WOLFPACK_FIRMWARE_CXX_FLAGS -std=c++20 -fno-exceptions -fno-rtti -DEIGEN_NO_MALLOC -Os
+set(WOLFPACK_FIRMWARE_CXX_FLAGS -std=c++20 -fno-exceptions -fno-rtti -DEIGEN_NO_MALLOC ${WOLFPACK_FIRMWARE_OPT_FLAGS}
   -ffunction-sections -fdata-sections -Wall -Wextra -Wpedantic -Werror -Wno-psabi)
 set(WOLFPACK_FIRMWARE_C_FLAGS -std=c11 -Os -ffunction-sections -fdata-sections -Wall -Wextra -Wpedantic -Werror)
 
@@ -171,4 +178,5 @@ function(wolfpack_add_firmware_test name)
     -P "${WOLFPACK_FIRMWARE_DIR}/run_firmware_test.cmake")
   math(EXPR _ctest_timeout "2 * ${ARG_TIMEOUT} + 10")
   set_tests_properties(${name} PROPERTIES LABELS "firmware;${ARG_LABELS}" TIMEOUT ${_ctest_timeout})
+  set(${name}_ELF "${${name}_ELF}" PARENT_SCOPE)
 endfunction()

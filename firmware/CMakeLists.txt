@@ -69,3 +69,28 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/include/wolfpack/motion/models/imu.hpp")
     set_tests_properties(firmware_imu_preintegration_size PROPERTIES LABELS firmware)
   endif()
 endif()
+
+# --- 5. every motion model on the board: instructions per sample, code size, RAM, stack ----------------
+# motion_models.cpp once per model and once without (the baseline); a model's flash is the difference of
+# the two ELFs' text. firmware_motion_model_report prints the table and fails above the code budget.
+set(WOLFPACK_FIRMWARE_MAX_MODEL_CODE 16384 CACHE STRING
+  "Largest flash (bytes) one motion model's pre-integrator may add to a firmware image")
+set(_model_runs)
+set(_model_elfs)
+foreach(_entry IN ITEMS 0:baseline 1:imu 2:odom2d 3:odom2d_twist 4:odom3d 5:diffdrive)
+  string(REPLACE ":" ";" _entry "${_entry}")
+  list(GET _entry 0 _id)
+  list(GET _entry 1 _model)
+  wolfpack_add_firmware_test(firmware_motion_model_${_model} SOURCES motion_models.cpp
+    DEFINITIONS WOLFPACK_FW_MODEL=${_id} ICOUNT TIMEOUT 30)
+  if(WOLFPACK_FIRMWARE_ENABLED)
+    list(APPEND _model_runs firmware_motion_model_${_model})
+    list(APPEND _model_elfs "${_model}=${firmware_motion_model_${_model}_ELF}")
+  endif()
+endforeach()
+if(WOLFPACK_FIRMWARE_ENABLED)
+  add_test(NAME firmware_motion_model_report COMMAND "${CMAKE_COMMAND}" "-DSIZE=${WOLFPACK_ARM_SIZE}"
+    "-DELFS=${_model_elfs}" "-DMAX_CODE=${WOLFPACK_FIRMWARE_MAX_MODEL_CODE}"
+    "-DOPT=${WOLFPACK_FIRMWARE_OPT_FLAGS}" -P "${CMAKE_CURRENT_SOURCE_DIR}/model_report.cmake")
+  set_tests_properties(firmware_motion_model_report PROPERTIES LABELS firmware DEPENDS "${_model_runs}")
+endif()

@@ -86,27 +86,6 @@ Pre::Data sample(int k) {
   return u;
 }
 
-#if defined(WOLFPACK_FW_ICOUNT)
-// Stack high-water mark: paint the unused stack below the caller's frame, scan it after the work.
-extern "C" std::uint32_t __stack_top;  // linker script: top of RAM, the stack grows down from it
-constexpr std::uint32_t kPaint = 0xC0FFEE11u;
-constexpr std::uintptr_t kStackRegion = 64 * 1024;  // mps2_an386.ld keeps the top 64 KB for the stack
-std::uint32_t* stackBottom() {
-  return reinterpret_cast<std::uint32_t*>(reinterpret_cast<std::uintptr_t>(&__stack_top) - kStackRegion);
-}
-__attribute__((noinline)) std::uintptr_t paintStack() {
-  std::uintptr_t sp;
-  asm volatile("mov %0, sp" : "=r"(sp));
-  for (std::uint32_t* w = stackBottom(); reinterpret_cast<std::uintptr_t>(w) < sp - 64; ++w) *w = kPaint;
-  return sp;
-}
-std::uintptr_t deepestStack() {
-  const std::uint32_t* w = stackBottom();
-  while (*w == kPaint) ++w;
-  return reinterpret_cast<std::uintptr_t>(w);
-}
-#endif
-
 // The Δ of a keyframe interval from the closed form: (R_iᵀ(p_j − p_i − v_i T − ½gT²), R_iᵀ(v_j − v_i − gT), R_iᵀR_j).
 motion::NavState<double> trueDelta(double ti, double tj) {
   const double T = tj - ti;
@@ -144,14 +123,14 @@ int main() {
 
     int refused = 0;
 #ifdef WOLFPACK_FW_ICOUNT
-    const std::uintptr_t sp = paintStack();
+    const std::uintptr_t sp = wolfpack_fw_stack_paint();
     std::uint32_t t_start = wolfpack_fw_ticks();
 #endif
     for (int i = 0; i < kPerKeyframe; ++i)
       refused += g_pre.integrate(t_kf + dt * (i + 1), g_samples[i]) != motion::Status::kOk;
 #ifdef WOLFPACK_FW_ICOUNT
     instr_all += wolfpack_fw_instructions_since(t_start);
-    const std::uintptr_t deepest = deepestStack();
+    const std::uintptr_t deepest = wolfpack_fw_stack_deepest();
     if (sp - deepest > stack_used) stack_used = sp - deepest;
     t_start = wolfpack_fw_ticks();
 #endif

@@ -54,6 +54,26 @@ void wolfpack_fw_counter_start(void) {
 /* SysTick counts down through all 2^24 values, so MASK - CVR counts up modulo 2^24 with no gap. */
 uint32_t wolfpack_fw_ticks(void) { return WOLFPACK_FW_TICK_MASK - SYST_CVR; }
 
+/* --- stack high-water mark ------------------------------------------------------------------ */
+#define STACK_REGION (64u * 1024u) /* mps2_an386.ld keeps the top 64 KB of RAM for the stack */
+#define STACK_PAINT 0xC0FFEE11u
+
+static uint32_t *stack_bottom(void) { return (uint32_t *)((uintptr_t)&__stack_top - STACK_REGION); }
+
+uintptr_t __attribute__((noinline)) wolfpack_fw_stack_paint(void) {
+  uintptr_t sp;
+  __asm__ volatile("mov %0, sp" : "=r"(sp));
+  /* 64 bytes of margin: this function's own frame lies below the caller's stack pointer. */
+  for (volatile uint32_t *w = stack_bottom(); (uintptr_t)w < sp - 64u; ++w) *w = STACK_PAINT;
+  return sp;
+}
+
+uintptr_t wolfpack_fw_stack_deepest(void) {
+  const volatile uint32_t *w = stack_bottom();
+  while (*w == STACK_PAINT) ++w;
+  return (uintptr_t)w;
+}
+
 /* --- faults -------------------------------------------------------------------------------- */
 static void Fault_Handler(void) {
   semihost(kSysWrite0, "wolfpack_fw: fault exception (HardFault/MemManage/BusFault/UsageFault/NMI)\n");

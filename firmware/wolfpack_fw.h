@@ -54,6 +54,14 @@ static inline uint32_t wolfpack_fw_instructions_since(uint32_t t0) {
   return wolfpack_fw_ticks_since(t0) * WOLFPACK_FW_INSTRUCTIONS_PER_TICK;
 }
 
+/* Stack high-water mark: wolfpack_fw_stack_paint() fills the free stack below the caller's frame with a
+ * pattern and returns the caller's stack pointer; after the work, wolfpack_fw_stack_deepest() returns
+ * the lowest address the pattern no longer holds. Their difference is the stack the work used
+ * (to within a word; an interrupt in between would count too). The stack region is the top 64 KB
+ * of RAM (mps2_an386.ld). */
+uintptr_t wolfpack_fw_stack_paint(void);
+uintptr_t wolfpack_fw_stack_deepest(void);
+
 /* Ends the QEMU run now with `code` as its exit status (semihosting SYS_EXIT_EXTENDED). */
 void wolfpack_fw_exit(int code) __attribute__((noreturn));
 

@@ -194,7 +194,7 @@ class Preintegrator {
     if (t == t_last) return Status::kDuplicate;
     if (size_ == Capacity) return Status::kBufferFull;  // before kGap: a full buffer is the cause to report
     if (t - t_last > params_.max_gap) return Status::kGap;
-    step(S((t - t_last).seconds()), u);
+    step((t - t_last).template secondsAs<S>(), u);
     buffer_[size_++] = Entry{t, u, delta_};
     return Status::kOk;
   }
@@ -333,7 +333,7 @@ class Preintegrator {
 
   /// Integrates a sample already known to be valid and in order (re-integration, split).
   void append(TimeStamp t, const Data& u) {
-    step(S((t - last()).seconds()), u);
+    step((t - last()).template secondsAs<S>(), u);
     buffer_[size_++] = Entry{t, u, delta_};
   }
 

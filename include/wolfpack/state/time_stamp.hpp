@@ -45,6 +45,7 @@
 #include <limits>
 #include <optional>
 #include <string_view>
+#include <type_traits>
 
 namespace wolfpack {
 
@@ -121,6 +122,17 @@ class Duration {
 
   [[nodiscard]] constexpr std::int64_t ns() const noexcept { return ns_; }
   [[nodiscard]] constexpr double seconds() const noexcept { return detail::nsToSeconds(ns_); }
+  /// seconds() as S. In float a duration under ±2.1 s goes through int32 and one float multiply: on a
+  /// float-only FPU (Cortex-M4F) the int64 division and double arithmetic of seconds() are library
+  /// calls, ~190 instructions per IMU sample. Within one float rounding of S(seconds()).
+  template <class S>
+  [[nodiscard]] constexpr S secondsAs() const noexcept {
+    if constexpr (std::is_same_v<S, float>) {
+      if (ns_ >= std::numeric_limits<std::int32_t>::min() && ns_ <= std::numeric_limits<std::int32_t>::max())
+        return static_cast<float>(static_cast<std::int32_t>(ns_)) * 1e-9f;
+    }
+    return static_cast<S>(seconds());
+  }
 
   constexpr Duration& operator+=(Duration d) noexcept { ns_ = detail::saturatingAdd(ns_, d.ns_); return *this; }
   constexpr Duration& operator-=(Duration d) noexcept { ns_ = detail::saturatingSub(ns_, d.ns_); return *this; }

@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <utility>
 
 namespace wolfpack::lie::detail {
 
@@ -27,12 +28,18 @@ struct Unchecked {
 };
 inline constexpr Unchecked kUnchecked{};
 
-/// c[0] + c[1] x + c[2] x² + … (Horner).
+/// c[0] + c[1] x + c[2] x² + … (Horner), unrolled by the template rather than left to the optimizer:
+/// a loop that -Os or -O2 keeps rolled converts each double coefficient at run time, and on an FPU
+/// without double (Cortex-M4F) each conversion is a library call.
+template <class S, std::size_t N, std::size_t... I>
+inline S hornerUnrolled(const S& x, const double (&c)[N], std::index_sequence<I...>) {
+  S r = S(c[N - 1]);
+  ((r = r * x + S(c[N - 2 - I])), ...);
+  return r;
+}
 template <class S, std::size_t N>
 inline S horner(const S& x, const double (&c)[N]) {
-  S r = S(c[N - 1]);
-  for (std::size_t i = N - 1; i-- > 0;) r = r * x + S(c[i]);
-  return r;
+  return hornerUnrolled(x, c, std::make_index_sequence<N - 1>{});
 }
 
 template <class S>
