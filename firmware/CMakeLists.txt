@@ -94,3 +94,40 @@ if(WOLFPACK_FIRMWARE_ENABLED)
     "-DOPT=${WOLFPACK_FIRMWARE_OPT_FLAGS}" -P "${CMAKE_CURRENT_SOURCE_DIR}/model_report.cmake")
   set_tests_properties(firmware_motion_model_report PROPERTIES LABELS firmware DEPENDS "${_model_runs}")
 endif()
+
+# --- 6. a whole estimator on the board: EuRoC V1_01 through solver::tiny::ImuFixWindow<float, 10> ----------
+# euroc_table_writer turns the recorded IMU and the synthesized fixes into arrays (euroc_table.h) at build
+# time; the board (float) runs euroc_window.cpp on them and its output is compared with the host build of
+# the same source (float). Tolerance RTOL 1e-2, ATOL 1e-3: what float itself costs on this run — the host's
+# double build differs from its float build by up to 1.05 % (relative), on the heading at 10 s, which the
+# static start leaves weakly observed; board and host float differ by 0.47 % there and by 4e-4 m at most on
+# positions. A wrong solve moves positions by centimetres and headings by degrees.
+set(_euroc "${WOLFPACK_DATA_DIR}/euroc_v1_01_easy")
+set(_euroc_truth "${_euroc}/groundtruth_V1_01_easy_fullstate_20hz.csv")
+if(EXISTS "${_euroc_truth}" AND EXISTS "${_euroc}/mav0/imu0/data.csv")
+  add_executable(euroc_table_writer euroc_table_writer.cpp)
+  target_link_libraries(euroc_table_writer PRIVATE wolfpack::wolfpack)
+  wolfpack_warnings(euroc_table_writer)
+  set(_table "${CMAKE_CURRENT_BINARY_DIR}/euroc_v1_01_table.cpp")
+  add_custom_command(OUTPUT "${_table}"
+    COMMAND euroc_table_writer "${_euroc}" "${_euroc_truth}" "${_table}"
+    DEPENDS euroc_table_writer "${_euroc_truth}" "${_euroc}/mav0/imu0/data.csv" "${_euroc}/mav0/imu0/sensor.yaml"
+    COMMENT "EuRoC V1_01 as firmware arrays" VERBATIM)
+  add_executable(firmware_euroc_window_host euroc_window.cpp "${_table}")
+  target_include_directories(firmware_euroc_window_host PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(firmware_euroc_window_host PRIVATE wolfpack::wolfpack)
+  wolfpack_warnings(firmware_euroc_window_host)
+  wolfpack_add_firmware_test(firmware_euroc_window SOURCES euroc_window.cpp "${_table}"
+    DEFINITIONS WOLFPACK_DEMO_SCALAR=float EXPECTED_OUTPUT_FROM firmware_euroc_window_host
+    RTOL 1e-2 ATOL 1e-3 ICOUNT TIMEOUT 120)
+  if(WOLFPACK_FIRMWARE_ENABLED)
+    add_test(NAME firmware_euroc_window_size COMMAND "${CMAKE_COMMAND}"
+      "-DSIZE=${WOLFPACK_ARM_SIZE}" "-DNM=${WOLFPACK_ARM_NM}" "-DELF=${firmware_euroc_window_ELF}"
+      "-DSU_FILES=${CMAKE_CURRENT_BINARY_DIR}/firmware_euroc_window.fw/euroc_window.cpp.su"
+      "-DPATTERN=wolfpack::" -DMAX_FRAME=${WOLFPACK_FIRMWARE_MAX_STACK_FRAME}
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/program_report.cmake")
+    set_tests_properties(firmware_euroc_window_size PROPERTIES LABELS firmware)
+  endif()
+else()
+  message(STATUS "wolfpack firmware: ${_euroc} not found, the on-board EuRoC estimator is not built")
+endif()

@@ -11,7 +11,7 @@ if(NOT _rc STREQUAL "0")
   message(FATAL_ERROR "${SIZE} ${ELF} failed")
 endif()
 get_filename_component(_name "${ELF}" NAME_WLE)
-message("--- ${_name}: code size (-Os, newlib printf and libm included) ---\n${_size}")
+message("--- ${_name}: code size (newlib printf and libm included) ---\n${_size}")
 
 execute_process(COMMAND "${NM}" -C --size-sort --defined-only -S -t d "${ELF}" OUTPUT_VARIABLE _nm)
 string(REPLACE "\n" ";" _nm "${_nm}")

@@ -23,24 +23,7 @@
 
 namespace wolfpack::examples::imu_gnss {
 std::vector<io::PositionFix> synthesizeFixes(const std::vector<io::EurocState>& truth, const FixSynthesis& s) {
-  std::vector<io::PositionFix> fixes;
-  std::mt19937 rng(s.seed);
-  std::normal_distribution<double> n(0.0, 1.0);
-  // On the grid t0 + k/rate, each at the first truth stamp at or after its grid time (1 ms early is
-  // still on time: truth stamps jitter by microseconds).
-  const Duration period = Duration::fromSeconds(1.0 / s.rate_hz), early = Duration::fromSeconds(1e-3);
-  if (!(s.rate_hz > 0) || period <= Duration())  // 1e10 Hz rounds to a 0 ns period: the grid never advanced
-    throw std::invalid_argument("fix rate " + std::to_string(s.rate_hz) + " Hz: must be > 0 with a period of at least 1 ns");
-  std::optional<TimeStamp> next;
-  for (const auto& x : truth) {
-    if (next && x.t + early < *next) continue;
-    const Eigen::Vector3d antenna = x.p + x.q * s.lever;
-    fixes.push_back({x.t, antenna + s.sigma * Eigen::Vector3d(n(rng), n(rng), n(rng)), s.sigma});
-    next = next ? *next + period : x.t + period;
-    // The first grid time after x.t + early, in one step (a loop of period steps took 1e8 of them at 1e9 Hz).
-    if (*next <= x.t + early) *next += period * ((x.t + early - *next).ns() / period.ns() + 1);
-  }
-  return fixes;
+  return io::synthesizeFixes(truth, s.rate_hz, s.sigma, s.lever, s.seed);
 }
 
 // --- the simulated flight ------------------------------------------------------------------------

@@ -7,3 +7,6 @@ if(TARGET wolfpack::ceres)
 else()
   message(WARNING "Ceres not found: the solver/ceres tests are not built")
 endif()
+
+# solver/tiny/: no Ceres (the fixed-capacity back-end and the IMU + fix window).
+wolfpack_add_test(tiny_solver_tests SOURCES tiny_window_test.cpp)

@@ -143,3 +143,16 @@ TEST_CASE("TimeStamp: printing is seconds with 9 decimals, from the integer", "[
   os << std::fixed << TimeStamp::fromSeconds(0.125);  // precision and floatfield do not apply
   CHECK(os.str() == "0.125000000");
 }
+
+TEST_CASE("Duration: secondsAs<S> is seconds() in S, in float within two roundings of it", "[state][time]") {
+  for (const std::int64_t ns : {std::int64_t(0), std::int64_t(1), std::int64_t(-1), std::int64_t(5'000'000),
+                                std::int64_t(14'285'714), std::int64_t(-250'000'000), std::int64_t(2'147'483'647),
+                                std::int64_t(-2'147'483'648), std::int64_t(2'147'483'648), std::int64_t(86'400'000'000'123)}) {
+    const Duration d = Duration::fromNanoseconds(ns);
+    CAPTURE(ns);
+    CHECK(d.secondsAs<double>() == d.seconds());
+    // The int32 path rounds twice (ns to float, then the product): |error| ≤ 2 ulp of the result.
+    const float f = d.secondsAs<float>(), exact = static_cast<float>(d.seconds());
+    CHECK(std::abs(f - exact) <= 2 * std::numeric_limits<float>::epsilon() * std::abs(exact));
+  }
+}

@@ -8,6 +8,7 @@
 // Minimal use:
 //   io::writePositionFixes(path, fixes);   // "# t_ns,x,y,z,sigma" + one line each
 //   std::vector<io::PositionFix> back = io::readPositionFixes(path);   // == fixes
+//   auto fixes = io::synthesizeFixes(truth, 5.0, 0.2, lever, 42);   // from a ground truth (t, p, q)
 //
 // Invariants: as every reader here (io/detail/text_lines.hpp): '#' lines and empty lines are
 // comments, and so is a first line `t_ns,x,y,z,sigma` (the column names); any other line has
@@ -24,11 +25,16 @@
 #include <wolfpack/state/time_stamp.hpp>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
+#include <optional>
 #include <ostream>
+#include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -71,6 +77,31 @@ inline void writePositionFixes(std::ostream& out, const std::vector<PositionFix>
 
 inline void writePositionFixes(const std::string& path, const std::vector<PositionFix>& fixes) {
   detail::writeFileOrThrow(path, [&](std::ostream& out, const std::string& name) { writePositionFixes(out, fixes, name); });
+}
+
+/// Fixes of an antenna at `lever` (body frame) on a ground truth (elements with t, p, q: io::EurocState):
+/// on the grid t0 + k/rate_hz, each at the first truth stamp at or after its grid time (1 ms early is
+/// still on time: truth stamps jitter by microseconds), with white noise σ per axis from
+/// std::mt19937(seed). Throws std::invalid_argument for a rate that is not > 0 or rounds to a 0 ns period.
+template <class Truth>
+std::vector<PositionFix> synthesizeFixes(const std::vector<Truth>& truth, double rate_hz, double sigma,
+                                         const Eigen::Vector3d& lever, std::uint32_t seed) {
+  std::vector<PositionFix> fixes;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const Duration period = Duration::fromSeconds(1.0 / rate_hz), early = Duration::fromSeconds(1e-3);
+  if (!(rate_hz > 0) || period <= Duration())  // 1e10 Hz rounds to a 0 ns period: the grid never advanced
+    throw std::invalid_argument("fix rate " + std::to_string(rate_hz) + " Hz: must be > 0 with a period of at least 1 ns");
+  std::optional<TimeStamp> next;
+  for (const auto& x : truth) {
+    if (next && x.t + early < *next) continue;
+    const Eigen::Vector3d antenna = x.p + x.q * lever;
+    fixes.push_back({x.t, antenna + sigma * Eigen::Vector3d(n(rng), n(rng), n(rng)), sigma});
+    next = next ? *next + period : x.t + period;
+    // The first grid time after x.t + early, in one step (a loop of period steps took 1e8 of them at 1e9 Hz).
+    if (*next <= x.t + early) *next += period * ((x.t + early - *next).ns() / period.ns() + 1);
+  }
+  return fixes;
 }
 
 }  // namespace wolfpack::io

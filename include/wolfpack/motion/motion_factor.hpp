@@ -52,6 +52,9 @@ class MotionFactor {
   using SqrtInfo = Eigen::Matrix<S, kDeltaDim, kDeltaDim>;
   using CalibSqrtInfo = Eigen::Matrix<S, kCalibDim, kCalibDim>;
 
+  /// An empty factor (valid() false): a placeholder in fixed-capacity storage (solver/tiny/).
+  MotionFactor() = default;
+
   MotionFactor(const Model& model, const PreintegratedMotion<Model>& motion) : model_(model), motion_(motion) {
     valid_ = sqrtInformation(motion.covariance, W_);
     WJ_ = detail::mul(W_, motion.J_delta_calib);  // not W_ * …: a 9×9·9×6 GEMM (detail/fixed_size.hpp)

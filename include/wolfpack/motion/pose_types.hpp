@@ -121,7 +121,10 @@ struct NavState : Decoupled<NavState<S>, S, 9, 6, lie::SO3<S>> {
 
   NavState() = default;
   NavState(const Eigen::Matrix<S, 3, 1>& p_, const Eigen::Matrix<S, 3, 1>& v_, const lie::SO3<S>& R_) : R(R_) {
-    pv << p_, v_;
+    // Fixed-size halves, not `pv << p_, v_`: the comma initializer's dynamic block made GCC 12 -O3 see a
+    // 4-float packet load from a 3-float vector (a false -Warray-bounds, an error under -Werror).
+    pv.template head<3>() = p_;
+    pv.template tail<3>() = v_;
   }
   static NavState identity() { return NavState(); }
   auto p() { return pv.template head<3>(); }

@@ -66,7 +66,7 @@ struct PreintegratedMotion {
   typename T_::CalibJac J_delta_calib = T_::CalibJac::Zero();         // J_Δ_c
   typename Model::Calib calib = Model::Calib::Zero();                 // c̄
   TimeStamp t_origin{}, t_end{};
-  S duration() const { return S((t_end - t_origin).seconds()); }
+  S duration() const { return (t_end - t_origin).template secondsAs<S>(); }
 
   /// Δ(c) = Δ̄ ⊕ J_Δ_c (c − c̄).
   typename Model::Delta corrected(const typename Model::Calib& c) const {

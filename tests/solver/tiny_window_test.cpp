@@ -1,0 +1,234 @@
+// solver/tiny/: the square-root chain solve and its marginalization against dense Eigen, and the
+// fixed-capacity IMU + fix window on a closed-form flight (exact IMU, noisy fixes): accuracy, the
+// marginalized prior, refused inputs, float against double.
+#include <wolfpack/solver/tiny/sqrt_chain.hpp>
+#include <wolfpack/solver/tiny/imu_fix_window.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+using namespace wolfpack;
+using solver::tiny::FixResult;
+using solver::tiny::ImuFixWindow;
+
+namespace {
+// A random least-squares chain: prior on block 0, unary and binary rows; the same rows stacked densely.
+constexpr int kB = 4, kU = 2, kM = 5;
+constexpr std::size_t kN = 5;
+using Chain = solver::tiny::SqrtChain<double, kB, kN, kU, kM>;
+void randomChain(Chain& c, Eigen::MatrixXd& J, Eigen::VectorXd& r, std::size_t n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> N01;
+  const auto rnd = [&] { return N01(rng); };
+  const std::size_t rows = kB + n * kU + (n - 1) * kM;
+  J = Eigen::MatrixXd::Zero(rows, kB * n);
+  r = Eigen::VectorXd::Zero(rows);
+  Chain::Block R0 = Chain::Block::NullaryExpr(rnd).triangularView<Eigen::Upper>();
+  R0.diagonal().array() += 3.0;
+  const Chain::Vec r0 = Chain::Vec::NullaryExpr(rnd);
+  c.reset(n, R0, r0);
+  J.block<kB, kB>(0, 0) = R0;
+  r.head<kB>() = r0;
+  std::size_t row = kB;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Chain::UnaryJ Ju = Chain::UnaryJ::NullaryExpr(rnd);
+    const Chain::UnaryR ru = Chain::UnaryR::NullaryExpr(rnd);
+    c.setUnary(k, Ju, ru);
+    J.block<kU, kB>(row, kB * k) = Ju;
+    r.segment<kU>(row) = ru;
+    row += kU;
+    if (k + 1 < n) {
+      const Chain::BinaryJ Ji = Chain::BinaryJ::NullaryExpr(rnd), Jj = Chain::BinaryJ::NullaryExpr(rnd);
+      const Chain::BinaryR rb = Chain::BinaryR::NullaryExpr(rnd);
+      c.setBinary(k, Ji, Jj, rb);
+      J.block<kM, kB>(row, kB * k) = Ji;
+      J.block<kM, kB>(row, kB * (k + 1)) = Jj;
+      r.segment<kM>(row) = rb;
+      row += kM;
+    }
+  }
+}
+}  // namespace
+
+TEST_CASE("SqrtChain: solve equals the dense least-squares solution", "[solver][tiny]") {
+  for (std::size_t n = 1; n <= kN; ++n) {
+    Chain c;
+    Eigen::MatrixXd J;
+    Eigen::VectorXd r;
+    randomChain(c, J, r, n, unsigned(n));
+    const Eigen::VectorXd expected = J.colPivHouseholderQr().solve(-r);
+    std::array<Chain::Vec, kN> dx;
+    double cost = 0;
+    REQUIRE(c.solve(dx.data(), &cost));
+    CHECK(cost == Approx(0.5 * r.squaredNorm()));
+    for (std::size_t k = 0; k < n; ++k) CHECK((dx[k] - expected.segment<kB>(kB * k)).norm() < 1e-10 * (1 + expected.norm()));
+  }
+}
+
+TEST_CASE("SqrtChain: a singular or non-finite chain is refused", "[solver][tiny]") {
+  Chain c;
+  Eigen::MatrixXd J;
+  Eigen::VectorXd r;
+  randomChain(c, J, r, 3, 7);
+  c.setBinary(1, Chain::BinaryJ::Zero(), Chain::BinaryJ::Zero(), Chain::BinaryR::Zero());  // block 2 unobserved...
+  c.setUnary(2, Chain::UnaryJ::Zero(), Chain::UnaryR::Zero());                             // ...by anything
+  std::array<Chain::Vec, kN> dx;
+  CHECK_FALSE(c.solve(dx.data()));
+  randomChain(c, J, r, 3, 7);
+  Chain::UnaryR bad = Chain::UnaryR::Zero();
+  bad(0) = std::numeric_limits<double>::quiet_NaN();
+  c.setUnary(1, Chain::UnaryJ::Zero(), bad);
+  CHECK_FALSE(c.solve(dx.data()));
+}
+
+TEST_CASE("SqrtChain: marginalFirst is the Schur complement of block 0 (information and gradient)", "[solver][tiny]") {
+  Chain c;
+  Eigen::MatrixXd J;
+  Eigen::VectorXd r;
+  randomChain(c, J, r, 2, 11);
+  c.setUnary(1, Chain::UnaryJ::Zero(), Chain::UnaryR::Zero(), 0);  // block 1's own rows stay: not in the marginal
+  J.middleRows<kU>(kB + kU + kM).setZero();
+  r.segment<kU>(kB + kU + kM).setZero();
+  Chain::Block R;
+  Chain::Vec m;
+  REQUIRE(c.marginalFirst(R, m));
+  const Eigen::MatrixXd H = J.transpose() * J;
+  const Eigen::VectorXd g = J.transpose() * r;
+  const Eigen::MatrixXd H00 = H.topLeftCorner<kB, kB>(), H01 = H.topRightCorner<kB, kB>(), H11 = H.bottomRightCorner<kB, kB>();
+  const Eigen::MatrixXd Hm = H11 - H01.transpose() * H00.inverse() * H01;
+  const Eigen::VectorXd gm = g.tail<kB>() - H01.transpose() * H00.inverse() * g.head<kB>();
+  CHECK((R.transpose() * R - Hm).norm() < 1e-10 * Hm.norm());
+  CHECK((R.transpose() * m - gm).norm() < 1e-10 * (1 + gm.norm()));
+}
+
+namespace {
+// A closed-form flight: R(t) = Rz(ψ) Rx(φ), p(t) sums of sines (the firmware demo's motion, larger).
+using V3 = Eigen::Vector3d;
+using M3 = Eigen::Matrix3d;
+M3 rotX(double a) { return Eigen::AngleAxisd(a, V3::UnitX()).toRotationMatrix(); }
+M3 rotZ(double a) { return Eigen::AngleAxisd(a, V3::UnitZ()).toRotationMatrix(); }
+double psi(double t) { return 0.6 * std::sin(1.3 * t) + 0.4 * t; }
+double phi(double t) { return 0.3 * std::sin(2.1 * t); }
+M3 rotation(double t) { return rotZ(psi(t)) * rotX(phi(t)); }
+V3 position(double t) { return V3(3 * std::sin(0.5 * t), 2 * (1 - std::cos(0.7 * t)), 0.5 * std::sin(0.9 * t)); }
+V3 velocity(double t) { return V3(1.5 * std::cos(0.5 * t), 1.4 * std::sin(0.7 * t), 0.45 * std::cos(0.9 * t)); }
+V3 acceleration(double t) { return V3(-0.75 * std::sin(0.5 * t), 0.98 * std::cos(0.7 * t), -0.405 * std::sin(0.9 * t)); }
+V3 bodyRate(double t) {
+  const double psi_dot = 0.78 * std::cos(1.3 * t) + 0.4, phi_dot = 0.63 * std::cos(2.1 * t);
+  return rotX(phi(t)).transpose() * V3(0, 0, psi_dot) + V3(phi_dot, 0, 0);
+}
+const V3 kGravity(0, 0, -9.81), kBa(0.05, -0.03, 0.04), kBg(0.004, -0.003, 0.005), kLever(0.1, -0.05, 0.08);
+
+struct RunResult {
+  double rmse = 0, fix_rmse = 0, final_err = 0, ba_err = 0, bg_err = 0;
+  int used = 0, refused = 0;
+  const char* first_refusal = "";
+  std::size_t marginalized = 0;
+};
+
+// 200 Hz IMU (midpoint-sampled, exact but for the biases), 5 Hz fixes with σ = 0.1 m, 30 s.
+template <class S, std::size_t N>
+RunResult fly(unsigned seed, double seconds = 30.0) {
+  using W = ImuFixWindow<S, N, 64>;
+  typename W::Params p;
+  p.lever = kLever.cast<S>();
+  p.imu.acc_noise = S(2e-3);
+  p.imu.gyro_noise = S(2e-4);
+  W w(p);
+  const TimeStamp t0 = TimeStamp::fromSeconds(100.0);
+  const double dt = 0.005;
+  const auto state = [&](double t) {
+    return motion::NavState<S>(position(t).cast<S>(), velocity(t).cast<S>(), lie::SO3<S>(Eigen::Quaternion<S>(rotation(t).cast<S>())));
+  };
+  // Start 0.2 m, 0.1 m/s and 2° of yaw off the truth, biases unknown (zero).
+  motion::NavState<S> x0 = state(0.0);
+  x0.p() += Eigen::Matrix<S, 3, 1>(S(0.2), S(-0.1), S(0.05));
+  x0.v() += Eigen::Matrix<S, 3, 1>(S(0.1), S(0), S(0));
+  x0.R = x0.R.compose(lie::SO3<S>::exp(Eigen::Matrix<S, 3, 1>(S(0), S(0), S(0.035))));
+  w.start(t0, x0, Eigen::Matrix<S, 6, 1>::Zero());
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> N01;
+  RunResult r;
+  double sq = 0, fix_sq = 0;
+  const int steps = int(seconds / dt);
+  for (int k = 1; k <= steps; ++k) {
+    const double tm = (k - 0.5) * dt;
+    Eigen::Matrix<S, 6, 1> u;
+    u << (rotation(tm).transpose() * (acceleration(tm) - kGravity) + kBa).cast<S>(), (bodyRate(tm) + kBg).cast<S>();
+    const motion::Status st = w.addImu(t0 + Duration::fromSeconds(k * dt), u);
+    CAPTURE(r.first_refusal, k);
+    REQUIRE(st == motion::Status::kOk);
+    if (k % 40 == 0) {
+      const double t = k * dt;
+      const V3 z = position(t) + rotation(t) * kLever + 0.1 * V3(N01(rng), N01(rng), N01(rng));
+      const FixResult res = w.addFix(t0 + Duration::fromSeconds(t), z.cast<S>(), S(0.1));
+      if (t > 5.0) fix_sq += (z - rotation(t) * kLever - position(t)).squaredNorm();
+      if (res != FixResult::kOk) {
+        if (r.refused++ == 0) r.first_refusal = solver::tiny::toString(res);
+        continue;
+      }
+      ++r.used;
+      const double e = (w.newest().x.p().template cast<double>() - position(t)).norm();
+      if (t > 5.0) sq += e * e;
+    }
+  }
+  const int counted = r.used - 5 * 5;
+  r.rmse = std::sqrt(sq / counted);
+  r.fix_rmse = std::sqrt(fix_sq / counted);
+  r.final_err = (w.newest().x.p().template cast<double>() - position(seconds)).norm();
+  r.ba_err = (w.newest().b.template head<3>().template cast<double>() - kBa).norm();
+  r.bg_err = (w.newest().b.template tail<3>().template cast<double>() - kBg).norm();
+  r.marginalized = w.marginalized();
+  return r;
+}
+}  // namespace
+
+TEST_CASE("ImuFixWindow: a closed-form flight with 0.1 m fixes is tracked, biases found", "[solver][tiny]") {
+  const RunResult r = fly<double, 10>(1);
+  CAPTURE(r.rmse, r.fix_rmse, r.final_err, r.ba_err, r.bg_err);
+  CHECK(r.refused == 0);
+  CHECK(r.used == 150);
+  CHECK(r.marginalized == 150 + 1 - 10);  // the start keyframe and 150 fixes' keyframes, 10 kept
+  // The online estimate (newest keyframe, after 5 s) against the fixes it is made of (0.17 m in 3D):
+  // measured 0.084 m (seed 1) and 0.080 m (seed 2), i.e. half.
+  CHECK(r.rmse < 0.6 * r.fix_rmse);
+  CHECK(r.bg_err < 0.2 * kBg.norm());  // measured 0.11 of it
+  CHECK(r.ba_err < 0.4 * kBa.norm());  // measured 0.27 of it: b_a and tilt share the fixes' information
+}
+
+TEST_CASE("ImuFixWindow: float gives double's estimate to float precision; another seed holds", "[solver][tiny]") {
+  const RunResult d = fly<double, 10>(2), f = fly<float, 10>(2);
+  CAPTURE(d.rmse, f.rmse, d.final_err, f.final_err, f.first_refusal);
+  CHECK(f.refused == 0);
+  CHECK(std::abs(f.rmse - d.rmse) < 1e-4);  // measured 7e-8
+  CHECK(d.rmse < 0.6 * d.fix_rmse);
+}
+
+TEST_CASE("ImuFixWindow: bad fixes are refused by name and change nothing", "[solver][tiny]") {
+  using W = ImuFixWindow<double, 10, 64>;  // the instantiation the flights use (compile time)
+  W w;
+  const TimeStamp t0 = TimeStamp::fromSeconds(1.0);
+  CHECK(w.addFix(t0, V3::Zero(), 0.1) == FixResult::kNotStarted);
+  motion::NavState<double> x0 = motion::NavState<double>::identity();
+  w.start(t0, x0, Eigen::Matrix<double, 6, 1>::Zero());
+  CHECK(w.addFix(t0, V3(std::nan(""), 0, 0), 0.1) == FixResult::kNotFinite);
+  CHECK(w.addFix(t0, V3::Zero(), 0.0) == FixResult::kNotFinite);
+  CHECK(w.addFix(t0, V3::Zero(), 0.1) == FixResult::kOk);  // the first keyframe's own fix
+  CHECK(w.addFix(t0, V3::Zero(), 0.1) == FixResult::kNoMotion);  // it has one already
+  Eigen::Matrix<double, 6, 1> still;
+  still << 0, 0, 9.81, 0, 0, 0;  // at rest
+  for (int k = 1; k <= 40; ++k) REQUIRE(w.addImu(t0 + Duration::fromMilliseconds(5 * k), still) == motion::Status::kOk);
+  CHECK(w.addFix(t0 + Duration::fromMilliseconds(100), V3::Zero(), 0.1) == FixResult::kOutOfOrder);
+  CHECK(w.size() == 1);
+  CHECK(w.addFix(t0 + Duration::fromMilliseconds(200), V3::Zero(), 0.1) == FixResult::kOk);
+  CHECK(w.size() == 2);
+  CHECK(w.newest().x.p().norm() < 1e-3);
+  CHECK(std::string(solver::tiny::toString(FixResult::kOutOfOrder)) == "out of order");
+}
