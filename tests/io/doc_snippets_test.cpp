@@ -75,10 +75,19 @@ TEST_CASE("doc snippet: io/position_fixes.hpp", "[io][docs]") {
   const std::string path = std::filesystem::temp_directory_path().string() + "/wolfpack_doc_fixes.csv";
   const std::vector<io::PositionFix> fixes{{TimeStamp::fromSeconds(1.0), Eigen::Vector3d(1, 2, 3), 0.5},
                                            {TimeStamp::fromSeconds(1.2), Eigen::Vector3d(1, 2, 4), 0.5}};
+  std::vector<io::EurocState> truth;
+  for (int k = 0; k < 20; ++k)  // 1 s at 20 Hz, still
+    truth.push_back({TimeStamp::fromSeconds(0.05 * k), Eigen::Vector3d(1, 2, 3), Eigen::Quaterniond::Identity(),
+                     Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()});
+  const Eigen::Vector3d lever(0.1, 0, 0);
   // doc-snippet: include/wolfpack/io/position_fixes.hpp
   io::writePositionFixes(path, fixes);   // "# t_ns,x,y,z,sigma" + one line each
   std::vector<io::PositionFix> back = io::readPositionFixes(path);   // == fixes
+  auto synthesized = io::synthesizeFixes(truth, 5.0, 0.2, lever, 42);   // from a ground truth (t, p, q)
   // doc-snippet-end
+  REQUIRE(synthesized.size() == 5);  // 0, 0.2, …, 0.8 s
+  CHECK(synthesized[1].t == TimeStamp::fromSeconds(0.2));
+  CHECK((synthesized[0].p - Eigen::Vector3d(1.1, 2, 3)).norm() < 1.0);  // antenna + 0.2 m noise
   REQUIRE(back.size() == fixes.size());
   for (std::size_t i = 0; i < fixes.size(); ++i) {
     CHECK(back[i].t == fixes[i].t);

@@ -232,3 +232,54 @@ TEST_CASE("ImuFixWindow: bad fixes are refused by name and change nothing", "[so
   CHECK(w.newest().x.p().norm() < 1e-3);
   CHECK(std::string(solver::tiny::toString(FixResult::kOutOfOrder)) == "out of order");
 }
+
+TEST_CASE("doc snippet: solver/tiny/sqrt_chain.hpp", "[solver][tiny][docs]") {
+  using C = solver::tiny::SqrtChain<float, 15, 10, 3, 15>;
+  const std::size_t n = 2, k = 0;
+  const C::Block R0 = C::Block::Identity();
+  const C::Vec r0 = C::Vec::Zero();
+  const C::UnaryJ J = C::UnaryJ::Identity();  // δ0's first three coordinates, measured 1
+  const C::UnaryR r = -C::UnaryR::Ones();
+  const C::BinaryJ Ji = -C::BinaryJ::Identity(), Jj = C::BinaryJ::Identity();  // δ1 − δ0 measured 0
+  const C::BinaryR r_ij = C::BinaryR::Zero();
+  std::array<C::Vec, 10> storage;
+  C::Vec* dx = storage.data();
+  // doc-snippet: include/wolfpack/solver/tiny/sqrt_chain.hpp
+  solver::tiny::SqrtChain<float, 15, 10, 3, 15> c;
+  c.reset(n, R0, r0);              // n blocks, the prior R0 δ0 + r0 on block 0
+  c.setUnary(k, J, r);             // rows on block k alone
+  c.setBinary(k, Ji, Jj, r_ij);    // rows between blocks k and k + 1
+  if (!c.solve(dx)) { /* a block is unobserved, or the rows are not finite */ }
+  // doc-snippet-end
+  // Prior 0 and measurement 1 with equal weight: 0.5 on the first three coordinates of both blocks.
+  CHECK(dx[0](0) == Approx(0.5f));
+  CHECK(dx[1](2) == Approx(0.5f));
+  CHECK(std::abs(dx[1](3)) < 1e-6f);
+}
+
+TEST_CASE("doc snippet: solver/tiny/imu_fix_window.hpp", "[solver][tiny][docs]") {
+  solver::tiny::ImuFixWindow<float, 10>::Params params;
+  const TimeStamp t0 = TimeStamp::fromSeconds(1.0), t = t0 + Duration::fromMilliseconds(5),
+                  t_fix = t0 + Duration::fromMilliseconds(5);
+  const motion::NavState<float> x0 = motion::NavState<float>::identity();
+  const Eigen::Matrix<float, 6, 1> b0 = Eigen::Matrix<float, 6, 1>::Zero();
+  Eigen::Matrix<float, 6, 1> u;
+  u << 0, 0, 9.81f, 0, 0, 0;  // at rest
+  const Eigen::Vector3f z = Eigen::Vector3f::Zero();
+  // doc-snippet: include/wolfpack/solver/tiny/imu_fix_window.hpp
+  solver::tiny::ImuFixWindow<float, 10> w(params);
+  w.start(t0, x0, b0);   // the first keyframe and its prior
+  if (w.addImu(t, u) != motion::Status::kOk) { /* refused, as by Preintegrator::integrate */ }
+  if (w.addFix(t_fix, z, 0.2f) != solver::tiny::FixResult::kOk) { /* not used: toString() says why */ }
+  motion::NavState<float> x_now = w.stateNow();   // the newest keyframe moved by the IMU since
+  // doc-snippet-end
+  CHECK(x_now.p().norm() < 1e-3f);
+  // One sample's covariance is singular (its p and v rows come from the same acceleration noise): the
+  // fix was refused by name and the sample kept; with a second sample the next fix is used.
+  CHECK(w.size() == 1);
+  CHECK(w.addFix(t_fix, z, 0.2f) == FixResult::kBadMotion);
+  REQUIRE(w.addImu(t + Duration::fromMilliseconds(5), u) == motion::Status::kOk);
+  CHECK(w.addFix(t_fix + Duration::fromMilliseconds(5), z, 0.2f) == FixResult::kOk);
+  CHECK(w.size() == 2);
+  CHECK(w.newest().x.p().norm() < 1e-3f);
+}

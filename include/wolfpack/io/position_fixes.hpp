@@ -8,7 +8,7 @@
 // Minimal use:
 //   io::writePositionFixes(path, fixes);   // "# t_ns,x,y,z,sigma" + one line each
 //   std::vector<io::PositionFix> back = io::readPositionFixes(path);   // == fixes
-//   auto fixes = io::synthesizeFixes(truth, 5.0, 0.2, lever, 42);   // from a ground truth (t, p, q)
+//   auto synthesized = io::synthesizeFixes(truth, 5.0, 0.2, lever, 42);   // from a ground truth (t, p, q)
 //
 // Invariants: as every reader here (io/detail/text_lines.hpp): '#' lines and empty lines are
 // comments, and so is a first line `t_ns,x,y,z,sigma` (the column names); any other line has

@@ -18,10 +18,10 @@
 //
 // Minimal use:
 //   solver::tiny::ImuFixWindow<float, 10> w(params);
-//   w.start(t0, x0, b0);                                  // the first keyframe and its prior
-//   for each IMU sample:  w.addImu(t, u);                 // a motion::Status, like Preintegrator::integrate
-//   for each fix:         w.addFix(t, z, sigma);          // a FixResult: kOk, or why it was not used
-//   w.newest().x, w.newest().b, w.stateNow()
+//   w.start(t0, x0, b0);   // the first keyframe and its prior
+//   if (w.addImu(t, u) != motion::Status::kOk) { /* refused, as by Preintegrator::integrate */ }
+//   if (w.addFix(t_fix, z, 0.2f) != solver::tiny::FixResult::kOk) { /* not used: toString() says why */ }
+//   motion::NavState<float> x_now = w.stateNow();   // the newest keyframe moved by the IMU since
 //
 // Invariants: keyframes are in time order, keyframe(0) is the oldest; every keyframe after the first
 // has exactly one motion factor from its predecessor; a refused fix or sample changes nothing.

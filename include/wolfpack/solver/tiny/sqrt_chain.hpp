@@ -19,9 +19,10 @@
 //
 // Minimal use:
 //   solver::tiny::SqrtChain<float, 15, 10, 3, 15> c;
-//   c.reset(n, R0, r0);
-//   c.setUnary(k, J, r);  c.setBinary(k, Ji, Jj, r);
-//   if (c.solve(dx)) { /* δ per block */ }
+//   c.reset(n, R0, r0);              // n blocks, the prior R0 δ0 + r0 on block 0
+//   c.setUnary(k, J, r);             // rows on block k alone
+//   c.setBinary(k, Ji, Jj, r_ij);    // rows between blocks k and k + 1
+//   if (!c.solve(dx)) { /* a block is unobserved, or the rows are not finite */ }
 //
 // Embedded-safe (docs/conventions.md): fixed capacity, plain loops, no heap, no exceptions.
 #pragma once
