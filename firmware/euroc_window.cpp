@@ -8,7 +8,8 @@
 // keyframe after each solve, at the fix's stamp), as each keyframe leaves the window, and the heading.
 // Under ICOUNT the board adds '#' notes: instructions per IMU sample and per fix (mean, max), the stack
 // high-water mark of the loop and the estimator's RAM; from those, the share of a 168 MHz M4F that a
-// 200 Hz IMU + 5 Hz fix estimator needs.
+// 200 Hz IMU + 5 Hz fix estimator needs. On the host a '#' note gives the wall time per fix (median,
+// p99) and of the whole run.
 // Exit code 1 if a sample or a fix is refused (the stream is clean).
 #include <wolfpack/solver/tiny/imu_fix_window.hpp>
 
@@ -22,6 +23,10 @@
 
 #ifdef WOLFPACK_FIRMWARE
 #include "wolfpack_fw.h"
+#else
+#include <algorithm>
+#include <chrono>
+#include <vector>
 #endif
 
 #ifndef WOLFPACK_DEMO_SCALAR
@@ -78,6 +83,12 @@ int main() {
   int n_leaving = 0, iterations = 0;
   std::uint32_t fix = 0;
   while (fix < H.fix_count && kEurocFixes[fix].t_ns < kEurocImu[0].t_ns) ++fix;  // before the IMU: none here
+#ifndef WOLFPACK_FIRMWARE
+  using Clock = std::chrono::steady_clock;
+  std::vector<double> fix_us;
+  fix_us.reserve(H.fix_count);
+  const Clock::time_point run_start = Clock::now();
+#endif
 #ifdef WOLFPACK_FW_ICOUNT
   wolfpack_fw_counter_start();
   std::uint64_t instr_imu = 0, instr_fix = 0;
@@ -109,8 +120,14 @@ int main() {
 #ifdef WOLFPACK_FW_ICOUNT
       t_start = wolfpack_fw_ticks();
 #endif
+#ifndef WOLFPACK_FIRMWARE
+      const Clock::time_point fix_start = Clock::now();
+#endif
       const solver::tiny::FixResult r = g_window.addFix(TimeStamp::fromNanoseconds(f.t_ns), V3(S(f.z[0]), S(f.z[1]), S(f.z[2])),
                                                         S(H.sigma));
+#ifndef WOLFPACK_FIRMWARE
+      fix_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - fix_start).count());
+#endif
 #ifdef WOLFPACK_FW_ICOUNT
       const std::uint32_t n = wolfpack_fw_instructions_since(t_start);
       instr_fix += n;
@@ -143,6 +160,13 @@ int main() {
   }
 #ifdef WOLFPACK_FW_ICOUNT
   const std::uintptr_t stack_used = sp - wolfpack_fw_stack_deepest();
+#endif
+#ifndef WOLFPACK_FIRMWARE
+  const double run_s = std::chrono::duration<double>(Clock::now() - run_start).count();
+  std::sort(fix_us.begin(), fix_us.end());
+  std::printf("# host, %s: per fix (keyframe + solve) median %.0f us, p99 %.0f us; the whole %.0f s run %.3f s\n",
+              sizeof(S) == 4 ? "float" : "double", fix_us[fix_us.size() / 2], fix_us[fix_us.size() * 99 / 100],
+              double(kEurocImu[H.imu_count - 1].t_ns - kEurocImu[0].t_ns) * 1e-9, run_s);
 #endif
   const Window::Keyframe& last = g_window.newest();
   std::printf("fixes used %d, refused %d; IMU samples refused %d; keyframes marginalized %u; Gauss-Newton steps per solve %.2f\n",
