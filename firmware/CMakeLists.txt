@@ -31,6 +31,21 @@ foreach(scalar float double)
   set_tests_properties(firmware_embedded_check_${scalar} PROPERTIES LABELS firmware)
 endforeach()
 
+# _wolfpack_fw_program_report(<test> <source> <pattern>): ctest <test>_size, the code size of <test>.elf and
+# the -fstack-usage frames of <source>'s functions matching <pattern> (program_report.cmake), which fails
+# on a frame above WOLFPACK_FIRMWARE_MAX_STACK_FRAME.
+function(_wolfpack_fw_program_report test source pattern)
+  if(NOT WOLFPACK_FIRMWARE_ENABLED)
+    return()
+  endif()
+  add_test(NAME ${test}_size COMMAND "${CMAKE_COMMAND}"
+    "-DSIZE=${WOLFPACK_ARM_SIZE}" "-DNM=${WOLFPACK_ARM_NM}" "-DELF=${CMAKE_CURRENT_BINARY_DIR}/${test}.elf"
+    "-DSU_FILES=${CMAKE_CURRENT_BINARY_DIR}/${test}.fw/${source}.su"
+    "-DPATTERN=${pattern}" -DMAX_FRAME=${WOLFPACK_FIRMWARE_MAX_STACK_FRAME}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/program_report.cmake")
+  set_tests_properties(${test}_size PROPERTIES LABELS firmware)
+endfunction()
+
 # --- 2. the harness itself: the instruction counter against loops of known length -------------------
 wolfpack_add_firmware_test(firmware_counter_calibration SOURCES counter_calibration.c ICOUNT TIMEOUT 30)
 
@@ -60,14 +75,7 @@ if(EXISTS "${PROJECT_SOURCE_DIR}/include/wolfpack/motion/models/imu.hpp")
     DEFINITIONS WOLFPACK_DEMO_SCALAR=float EXPECTED_OUTPUT_FROM firmware_imu_preintegration_host
     RTOL 1e-4 ATOL 1e-5 ICOUNT TIMEOUT 60)
   # Its code size (text/data/bss) and the -fstack-usage frames of the motion functions, in the CI log.
-  if(WOLFPACK_FIRMWARE_ENABLED)
-    add_test(NAME firmware_imu_preintegration_size COMMAND "${CMAKE_COMMAND}"
-      "-DSIZE=${WOLFPACK_ARM_SIZE}" "-DNM=${WOLFPACK_ARM_NM}" "-DELF=${CMAKE_CURRENT_BINARY_DIR}/firmware_imu_preintegration.elf"
-      "-DSU_FILES=${CMAKE_CURRENT_BINARY_DIR}/firmware_imu_preintegration.fw/imu_preintegration.cpp.su"
-      "-DPATTERN=wolfpack::motion::" -DMAX_FRAME=${WOLFPACK_FIRMWARE_MAX_STACK_FRAME}
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/program_report.cmake")
-    set_tests_properties(firmware_imu_preintegration_size PROPERTIES LABELS firmware)
-  endif()
+  _wolfpack_fw_program_report(firmware_imu_preintegration imu_preintegration.cpp "wolfpack::motion::")
 endif()
 
 # --- 5. every motion model on the board: instructions per sample, code size, RAM, stack ----------------
@@ -120,14 +128,7 @@ if(EXISTS "${_euroc_truth}" AND EXISTS "${_euroc}/mav0/imu0/data.csv")
   wolfpack_add_firmware_test(firmware_euroc_window SOURCES euroc_window.cpp "${_table}"
     DEFINITIONS WOLFPACK_DEMO_SCALAR=float EXPECTED_OUTPUT_FROM firmware_euroc_window_host
     RTOL 1e-2 ATOL 1e-3 ICOUNT TIMEOUT 120)
-  if(WOLFPACK_FIRMWARE_ENABLED)
-    add_test(NAME firmware_euroc_window_size COMMAND "${CMAKE_COMMAND}"
-      "-DSIZE=${WOLFPACK_ARM_SIZE}" "-DNM=${WOLFPACK_ARM_NM}" "-DELF=${firmware_euroc_window_ELF}"
-      "-DSU_FILES=${CMAKE_CURRENT_BINARY_DIR}/firmware_euroc_window.fw/euroc_window.cpp.su"
-      "-DPATTERN=wolfpack::" -DMAX_FRAME=${WOLFPACK_FIRMWARE_MAX_STACK_FRAME}
-      -P "${CMAKE_CURRENT_SOURCE_DIR}/program_report.cmake")
-    set_tests_properties(firmware_euroc_window_size PROPERTIES LABELS firmware)
-  endif()
+  _wolfpack_fw_program_report(firmware_euroc_window euroc_window.cpp "wolfpack::")
 else()
   message(STATUS "wolfpack firmware: ${_euroc} not found, the on-board EuRoC estimator is not built")
 endif()
