@@ -107,9 +107,10 @@ endif()
 # euroc_table_writer turns the recorded IMU and the synthesized fixes into arrays (euroc_table.h) at build
 # time; the board (float) runs euroc_window.cpp on them and its output is compared with the host build of
 # the same source (float). Tolerance RTOL 1e-2, ATOL 1e-3: what float itself costs on this run — the host's
-# double build differs from its float build by up to 1.05 % (relative), on the heading at 10 s, which the
-# static start leaves weakly observed; board and host float differ by 0.47 % there and by 4e-4 m at most on
-# positions. A wrong solve moves positions by centimetres and headings by degrees.
+# double build differs from its float build by up to 1.05 % (relative: the mean Gauss–Newton step count,
+# 2.85 against 2.88) and 0.34 % on the heading at 10 s, which the static start leaves weakly observed;
+# board and host float differ by 0.35 % at most and by 2e-4 m on positions. A wrong solve moves
+# positions by centimetres and headings by degrees.
 set(_euroc "${WOLFPACK_DATA_DIR}/euroc_v1_01_easy")
 set(_euroc_truth "${_euroc}/groundtruth_V1_01_easy_fullstate_20hz.csv")
 if(EXISTS "${_euroc_truth}" AND EXISTS "${_euroc}/mav0/imu0/data.csv")

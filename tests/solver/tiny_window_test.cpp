@@ -197,17 +197,17 @@ TEST_CASE("ImuFixWindow: a closed-form flight with 0.1 m fixes is tracked, biase
   CHECK(r.used == 150);
   CHECK(r.marginalized == 150 + 1 - 10);  // the start keyframe and 150 fixes' keyframes, 10 kept
   // The online estimate (newest keyframe, after 5 s) against the fixes it is made of (0.17 m in 3D):
-  // measured 0.084 m (seed 1) and 0.080 m (seed 2), i.e. half.
+  // measured 0.086 m against 0.166 m (seed 1) and 0.080 m (seed 2), i.e. half.
   CHECK(r.rmse < 0.6 * r.fix_rmse);
-  CHECK(r.bg_err < 0.2 * kBg.norm());  // measured 0.11 of it
-  CHECK(r.ba_err < 0.4 * kBa.norm());  // measured 0.27 of it: b_a and tilt share the fixes' information
+  CHECK(r.bg_err < 0.2 * kBg.norm());  // measured 0.07 of it
+  CHECK(r.ba_err < 0.4 * kBa.norm());  // measured 0.21 of it: b_a and tilt share the fixes' information
 }
 
 TEST_CASE("ImuFixWindow: float gives double's estimate to float precision; another seed holds", "[solver][tiny]") {
   const RunResult d = fly<double, 10>(2), f = fly<float, 10>(2);
   CAPTURE(d.rmse, f.rmse, d.final_err, f.final_err, f.first_refusal);
   CHECK(f.refused == 0);
-  CHECK(std::abs(f.rmse - d.rmse) < 1e-4);  // measured 7e-8
+  CHECK(std::abs(f.rmse - d.rmse) < 1e-4);  // measured 4e-7
   CHECK(d.rmse < 0.6 * d.fix_rmse);
 }
 

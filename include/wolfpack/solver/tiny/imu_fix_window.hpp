@@ -10,10 +10,11 @@
 // with a Huber weight. On the oldest keyframe: a Gaussian prior — the first keyframe's initial
 // belief, later the information the removed keyframes had about it (marginalization by the Schur
 // complement in square-root form, SqrtChain::marginalFirst), stored as R (x ⊟ x̄) + r and
-// relinearized around x̄ by ⊟ (its Jacobian taken as R: the error is second order in x ⊟ x̄, which the
-// window keeps small). Each Gauss–Newton step is a QR of the chain's Jacobian (sqrt_chain.hpp: not
-// its normal equations, which float cannot hold), O(N·33·15²) per iteration. Each fix is one keyframe at the last IMU
-// sample at or before it, and one solve (warm-started from the IMU prediction, at most
+// evaluated at x through ⊟ with its Jacobian R ∂(x ⊟ x̄)/∂x (Jr⁻¹ on the rotation: the heading can move
+// far from x̄; with the identity instead, EuRoC's heading RMSE was 19.5° rather than 14.6°). Each
+// Gauss–Newton step is a QR of the chain's Jacobian (sqrt_chain.hpp: not its normal equations, which
+// float cannot hold), O(N·33·15²) per iteration. Each fix is one keyframe at the last IMU sample at or
+// before it, and one solve (warm-started from the IMU prediction, at most
 // max_iterations Gauss–Newton steps, stopping when the largest step is below step_tolerance).
 //
 // Minimal use:
@@ -196,10 +197,16 @@ class ImuFixWindow {
   }
 
  private:
-  static BlockVec priorError(const Keyframe& k, const State& x_bar, const Bias& b_bar) {
+  // d = x ⊟ x̄ (with the biases' difference) and its Jacobian: identity but the rotation's Jr⁻¹(d_θ).
+  static BlockVec priorError(const Keyframe& k, const State& x_bar, const Bias& b_bar, BlockMat* J = nullptr) {
     BlockVec d;
-    d.template head<9>() = k.x.minus(x_bar);
+    typename State::Jacobian J_x;
+    d.template head<9>() = k.x.minus(x_bar, J ? &J_x : nullptr);
     d.template tail<6>() = k.b - b_bar;
+    if (J) {
+      J->setIdentity();
+      J->template topLeftCorner<9, 9>() = J_x;
+    }
     return d;
   }
 
@@ -244,10 +251,11 @@ class ImuFixWindow {
     fixTerms(kf_[k], r, J);
     c.setUnary(k, J, r);
   }
-  // The prior on keyframe 0, R (x ⊟ x̄) + r, as the chain's first rows (its Jacobian taken as R).
+  // The prior on keyframe 0, R (x ⊟ x̄) + r, as the chain's first rows, Jacobian R ∂(x ⊟ x̄)/∂x.
   template <class C>
-  void resetChain(C& c, std::size_t n) const {
-    c.reset(n, prior_R_, prior_R_.lazyProduct(priorError(kf_[0], prior_x_, prior_b_)) + prior_r_);
+  void resetChain(C& c, std::size_t n) {
+    const BlockVec d = priorError(kf_[0], prior_x_, prior_b_, &J_prior_);
+    c.reset(n, prior_R_.lazyProduct(J_prior_), prior_R_.lazyProduct(d) + prior_r_);
   }
 
   // The information keyframe 0 holds about keyframe 1 becomes the prior on keyframe 1; the window shifts.
@@ -320,6 +328,7 @@ class ImuFixWindow {
   std::array<BlockVec, N> dx_{};
   // Scratch of solve() and setMotion(): members, not locals, to keep the stack frames small on firmware.
   std::array<Keyframe, N> before_{};
+  BlockMat J_prior_;
   typename Factor::J_res_state J_xi_, J_xj_;
   typename Factor::J_res_calib J_bi_, J_bj_;
   SolveStats stats_;
