@@ -19,6 +19,12 @@ if(TARGET wolfpack::ceres AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/problem_bench.c
   target_include_directories(problem_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()
 
+# solver/tiny/'s IMU + fix window per fix; the flight is tests/support's.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tiny_window_bench.cpp)
+  wolfpack_add_benchmark(tiny_window_bench tiny_window_bench.cpp)
+  target_include_directories(tiny_window_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+endif()
+
 # Pose graphs to SE-Sync's optimum: wolfpack's solve against Ceres used directly (issue 12).
 if(TARGET pose_graph_run AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pose_graph_bench.cpp)
   wolfpack_add_benchmark(pose_graph_bench pose_graph_bench.cpp)

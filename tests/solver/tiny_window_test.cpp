@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/closed_form_flight.hpp"
+
 #include <Eigen/Cholesky>
 #include <Eigen/Dense>
 
@@ -109,22 +111,7 @@ TEST_CASE("SqrtChain: marginalFirst is the Schur complement of block 0 (informat
 }
 
 namespace {
-// A closed-form flight: R(t) = Rz(ψ) Rx(φ), p(t) sums of sines (the firmware demo's motion, larger).
-using V3 = Eigen::Vector3d;
-using M3 = Eigen::Matrix3d;
-M3 rotX(double a) { return Eigen::AngleAxisd(a, V3::UnitX()).toRotationMatrix(); }
-M3 rotZ(double a) { return Eigen::AngleAxisd(a, V3::UnitZ()).toRotationMatrix(); }
-double psi(double t) { return 0.6 * std::sin(1.3 * t) + 0.4 * t; }
-double phi(double t) { return 0.3 * std::sin(2.1 * t); }
-M3 rotation(double t) { return rotZ(psi(t)) * rotX(phi(t)); }
-V3 position(double t) { return V3(3 * std::sin(0.5 * t), 2 * (1 - std::cos(0.7 * t)), 0.5 * std::sin(0.9 * t)); }
-V3 velocity(double t) { return V3(1.5 * std::cos(0.5 * t), 1.4 * std::sin(0.7 * t), 0.45 * std::cos(0.9 * t)); }
-V3 acceleration(double t) { return V3(-0.75 * std::sin(0.5 * t), 0.98 * std::cos(0.7 * t), -0.405 * std::sin(0.9 * t)); }
-V3 bodyRate(double t) {
-  const double psi_dot = 0.78 * std::cos(1.3 * t) + 0.4, phi_dot = 0.63 * std::cos(2.1 * t);
-  return rotX(phi(t)).transpose() * V3(0, 0, psi_dot) + V3(phi_dot, 0, 0);
-}
-const V3 kGravity(0, 0, -9.81), kBa(0.05, -0.03, 0.04), kBg(0.004, -0.003, 0.005), kLever(0.1, -0.05, 0.08);
+using namespace wolfpack::test::flight;
 
 struct RunResult {
   double rmse = 0, fix_rmse = 0, final_err = 0, ba_err = 0, bg_err = 0;
@@ -160,8 +147,7 @@ RunResult fly(unsigned seed, double seconds = 30.0) {
   const int steps = int(seconds / dt);
   for (int k = 1; k <= steps; ++k) {
     const double tm = (k - 0.5) * dt;
-    Eigen::Matrix<S, 6, 1> u;
-    u << (rotation(tm).transpose() * (acceleration(tm) - kGravity) + kBa).cast<S>(), (bodyRate(tm) + kBg).cast<S>();
+    const Eigen::Matrix<S, 6, 1> u = imuAt<S>(tm);
     const motion::Status st = w.addImu(t0 + Duration::fromSeconds(k * dt), u);
     CAPTURE(r.first_refusal, k);
     REQUIRE(st == motion::Status::kOk);
