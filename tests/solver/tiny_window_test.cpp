@@ -202,6 +202,7 @@ TEST_CASE("ImuFixWindow: bad fixes are refused by name and change nothing", "[so
   W w;
   const TimeStamp t0 = TimeStamp::fromSeconds(1.0);
   CHECK(w.addFix(t0, V3::Zero(), 0.1) == FixResult::kNotStarted);
+  CHECK(w.addImu(t0, Eigen::Matrix<double, 6, 1>::Zero()) == motion::Status::kNotStarted);
   motion::NavState<double> x0 = motion::NavState<double>::identity();
   w.start(t0, x0, Eigen::Matrix<double, 6, 1>::Zero());
   CHECK(w.addFix(t0, V3(std::nan(""), 0, 0), 0.1) == FixResult::kNotFinite);
@@ -212,6 +213,7 @@ TEST_CASE("ImuFixWindow: bad fixes are refused by name and change nothing", "[so
   still << 0, 0, 9.81, 0, 0, 0;  // at rest
   for (int k = 1; k <= 40; ++k) REQUIRE(w.addImu(t0 + Duration::fromMilliseconds(5 * k), still) == motion::Status::kOk);
   CHECK(w.addFix(t0 + Duration::fromMilliseconds(100), V3::Zero(), 0.1) == FixResult::kOutOfOrder);
+  CHECK(w.addFix(t0 + Duration::fromMilliseconds(300), V3::Zero(), 0.1) == FixResult::kAheadOfImu);  // IMU ends at 200 ms
   CHECK(w.size() == 1);
   CHECK(w.addFix(t0 + Duration::fromMilliseconds(200), V3::Zero(), 0.1) == FixResult::kOk);
   CHECK(w.size() == 2);

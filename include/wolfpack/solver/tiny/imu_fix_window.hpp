@@ -33,9 +33,10 @@
 // WARNING
 //  * The lever arm is known (not estimated) and fixes are positions in the navigation frame of the
 //    states (gravity along −z of that frame).
-//  * A fix older than the newest keyframe's last IMU sample is refused (kOutOfOrder); one with no IMU
-//    sample since the newest keyframe is that keyframe's fix if it has none and is within 50 ms of it,
-//    else refused (kNoMotion). A failed solve drops the new keyframe and keeps its IMU samples.
+//  * A fix older than the last IMU sample is refused (kOutOfOrder), one more than max_fix_lag after it
+//    too (kAheadOfImu: feed the IMU up to it, then the fix). With no IMU sample since the newest
+//    keyframe a fix is that keyframe's if it has none, else refused (kNoMotion). A failed solve drops
+//    the new keyframe and keeps its IMU samples.
 #pragma once
 
 #include <wolfpack/motion/models/imu.hpp>
@@ -58,8 +59,9 @@ enum class FixResult {
   kNotFinite,     // z or σ is NaN/Inf, or σ ≤ 0
   kOutOfOrder,    // older than the newest keyframe's IMU data
   kNoMotion,      // no IMU sample since the newest keyframe
+  kAheadOfImu,    // more than Params::max_fix_lag after the last IMU sample: feed the IMU first
   kBadMotion,     // the pre-integrated covariance is not positive definite
-  kSolveFailed,   // the normal equations were not positive definite: the window is left as before
+  kSolveFailed,   // a Gauss–Newton step could not be computed: the new keyframe is dropped
 };
 
 inline const char* toString(FixResult r) {
@@ -69,6 +71,7 @@ inline const char* toString(FixResult r) {
     case FixResult::kNotFinite: return "not finite";
     case FixResult::kOutOfOrder: return "out of order";
     case FixResult::kNoMotion: return "no IMU sample since the last keyframe";
+    case FixResult::kAheadOfImu: return "ahead of the IMU data";
     case FixResult::kBadMotion: return "motion covariance not positive definite";
     case FixResult::kSolveFailed: return "solve failed (not positive definite)";
   }
@@ -101,6 +104,9 @@ class ImuFixWindow {
     S huber = S(3);  // fix residuals beyond huber·σ are down-weighted (≤ 0: no robust loss)
     int max_iterations = 5;
     S step_tolerance = S(1e-4);  // stop when max |Δ| (m, m/s, rad, bias units) is below it
+    // A fix is related to the last IMU sample by p + v·δt; beyond this δt that is not accurate
+    // (nor is it sure that the IMU has not stopped): such a fix waits for the IMU (kAheadOfImu).
+    Duration max_fix_lag = Duration::fromMilliseconds(50);
   };
 
   struct Keyframe {
@@ -148,7 +154,7 @@ class ImuFixWindow {
 
   /// One IMU sample (stamped t, applied over the interval since the previous one).
   motion::Status addImu(TimeStamp t, const Data& u) {
-    if (!started_) return motion::Status::kOutOfOrder;
+    if (!started_) return motion::Status::kNotStarted;
     return pre_.integrate(t, u);
   }
 
@@ -158,10 +164,11 @@ class ImuFixWindow {
     if (!started_) return FixResult::kNotStarted;
     if (!z.allFinite() || !isfinite(sigma) || !(sigma > S(0))) return FixResult::kNotFinite;
     if (t < pre_.last()) return FixResult::kOutOfOrder;
+    if (t - pre_.last() > params_.max_fix_lag) return FixResult::kAheadOfImu;
     if (pre_.size() == 0) {
       // No motion since the newest keyframe: the fix is one more observation of it (the first fix
       // lands here, right after start()).
-      if (has_fix_[n_ - 1] || t - pre_.last() > Duration::fromMilliseconds(50)) return FixResult::kNoMotion;
+      if (has_fix_[n_ - 1]) return FixResult::kNoMotion;
       Keyframe& k = kf_[n_ - 1];
       const Keyframe saved = k;
       k.fix = z;
