@@ -10,7 +10,7 @@
 // high-water mark of the loop and the estimator's RAM; from those, the share of a 168 MHz M4F that a
 // 200 Hz IMU + 5 Hz fix estimator needs. On the host a '#' note gives the wall time per fix (median,
 // p99) and of the whole run.
-// Exit code 1 if a sample or a fix is refused (the stream is clean).
+// Exit code 1 if a sample or a fix is refused or a marginalization lost its prior (the stream is clean).
 #include <wolfpack/solver/tiny/imu_fix_window.hpp>
 
 #include <Eigen/Geometry>
@@ -169,8 +169,10 @@ int main() {
               double(kEurocImu[H.imu_count - 1].t_ns - kEurocImu[0].t_ns) * 1e-9, run_s);
 #endif
   const Window::Keyframe& last = g_window.newest();
-  std::printf("fixes used %d, refused %d; IMU samples refused %d; keyframes marginalized %u; Gauss-Newton steps per solve %.2f\n",
-              used, refused_fix, refused_imu, unsigned(g_window.marginalized()), double(iterations) / used);
+  std::printf("fixes used %d, refused %d; IMU samples refused %d; keyframes marginalized %u (priors reset %u); "
+              "Gauss-Newton steps per solve %.2f\n",
+              used, refused_fix, refused_imu, unsigned(g_window.marginalized()), unsigned(g_window.priorResets()),
+              double(iterations) / used);
   std::printf("online RMSE %.4f m, as keyframes leave %.4f m, heading RMSE %.3f deg\n", std::sqrt(sq_online / used),
               std::sqrt(sq_leaving / n_leaving), std::sqrt(sq_yaw / used));
   std::printf("final bias acc %.4f %.4f %.4f gyro %.5f %.5f %.5f\n", double(last.b(0)), double(last.b(1)),
@@ -184,5 +186,5 @@ int main() {
   std::printf("# stack high-water %lu bytes; the estimator object %lu bytes (static)\n",
               static_cast<unsigned long>(stack_used), static_cast<unsigned long>(sizeof(Window)));
 #endif
-  return refused_imu == 0 && refused_fix == 0 ? 0 : 1;
+  return refused_imu == 0 && refused_fix == 0 && g_window.priorResets() == 0 ? 0 : 1;
 }

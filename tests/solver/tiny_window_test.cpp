@@ -117,7 +117,7 @@ struct RunResult {
   double rmse = 0, fix_rmse = 0, final_err = 0, ba_err = 0, bg_err = 0;
   int used = 0, refused = 0;
   const char* first_refusal = "";
-  std::size_t marginalized = 0;
+  std::size_t marginalized = 0, prior_resets = 0;
 };
 
 // 200 Hz IMU (midpoint-sampled, exact but for the biases), 5 Hz fixes with σ = 0.1 m, 30 s.
@@ -172,6 +172,7 @@ RunResult fly(unsigned seed, double seconds = 30.0) {
   r.ba_err = (w.newest().b.template head<3>().template cast<double>() - kBa).norm();
   r.bg_err = (w.newest().b.template tail<3>().template cast<double>() - kBg).norm();
   r.marginalized = w.marginalized();
+  r.prior_resets = w.priorResets();
   return r;
 }
 }  // namespace
@@ -182,6 +183,7 @@ TEST_CASE("ImuFixWindow: a closed-form flight with 0.1 m fixes is tracked, biase
   CHECK(r.refused == 0);
   CHECK(r.used == 150);
   CHECK(r.marginalized == 150 + 1 - 10);  // the start keyframe and 150 fixes' keyframes, 10 kept
+  CHECK(r.prior_resets == 0);
   // The online estimate (newest keyframe, after 5 s) against the fixes it is made of (0.17 m in 3D):
   // measured 0.086 m against 0.166 m (seed 1) and 0.080 m (seed 2), i.e. half.
   CHECK(r.rmse < 0.6 * r.fix_rmse);
@@ -212,9 +214,13 @@ TEST_CASE("ImuFixWindow: bad fixes are refused by name and change nothing", "[so
   Eigen::Matrix<double, 6, 1> still;
   still << 0, 0, 9.81, 0, 0, 0;  // at rest
   for (int k = 1; k <= 40; ++k) REQUIRE(w.addImu(t0 + Duration::fromMilliseconds(5 * k), still) == motion::Status::kOk);
+  const W::Keyframe before = w.newest();
   CHECK(w.addFix(t0 + Duration::fromMilliseconds(100), V3::Zero(), 0.1) == FixResult::kOutOfOrder);
   CHECK(w.addFix(t0 + Duration::fromMilliseconds(300), V3::Zero(), 0.1) == FixResult::kAheadOfImu);  // IMU ends at 200 ms
   CHECK(w.size() == 1);
+  CHECK(w.newest().x.minus(before.x).norm() == 0.0);  // the refusals changed nothing
+  CHECK(w.newest().b == before.b);
+  CHECK(w.preintegrator().size() == 40);  // and lost no IMU sample
   CHECK(w.addFix(t0 + Duration::fromMilliseconds(200), V3::Zero(), 0.1) == FixResult::kOk);
   CHECK(w.size() == 2);
   CHECK(w.newest().x.p().norm() < 1e-3);

@@ -39,6 +39,7 @@
 //    the new keyframe and keeps its IMU samples.
 #pragma once
 
+#include <wolfpack/lie/detail/math.hpp>
 #include <wolfpack/motion/models/imu.hpp>
 #include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
@@ -116,6 +117,7 @@ class ImuFixWindow {
     Vec3 fix = Vec3::Zero();
     S fix_sigma = S(0);
     S fix_dt = S(0);  // fix stamp − t
+    bool hasFix() const { return fix_sigma > S(0); }  // addFix() refuses σ ≤ 0
   };
 
   struct SolveStats {
@@ -128,25 +130,25 @@ class ImuFixWindow {
 
   /// The first keyframe, at t, with the prior N(x0 ⊞ ·, diag(first_sigma²)). Resets everything.
   void start(TimeStamp t, const State& x0, const Bias& b0) {
-    n_ = 0;
     kf_[0] = Keyframe{t, x0, b0};
     n_ = 1;
+    marginalized_ = prior_resets_ = 0;
     prior_R_.setZero();
     for (int i = 0; i < kBlock; ++i) prior_R_(i, i) = S(1) / params_.first_sigma(i);
     prior_r_.setZero();
     prior_x_ = x0;
     prior_b_ = b0;
-    has_fix_[0] = false;
     pre_.reset(t, b0);
-    started_ = true;
   }
 
-  bool started() const { return started_; }
+  bool started() const { return n_ > 0; }  // start() makes one keyframe, nothing removes the last
   std::size_t size() const { return n_; }
   const Keyframe& keyframe(std::size_t k) const { return kf_[k]; }
   const Keyframe& newest() const { return kf_[n_ - 1]; }
   const SolveStats& lastSolve() const { return stats_; }
   std::size_t marginalized() const { return marginalized_; }
+  /// Marginalizations whose result was not finite: the prior was reset to first_sigma (information lost).
+  std::size_t priorResets() const { return prior_resets_; }
   const Pre& preintegrator() const { return pre_; }
 
   /// The state at the last IMU sample: the newest keyframe moved by the IMU since.
@@ -154,30 +156,28 @@ class ImuFixWindow {
 
   /// One IMU sample (stamped t, applied over the interval since the previous one).
   motion::Status addImu(TimeStamp t, const Data& u) {
-    if (!started_) return motion::Status::kNotStarted;
+    if (!started()) return motion::Status::kNotStarted;
     return pre_.integrate(t, u);
   }
 
   /// A position fix z (σ per axis) at t: a new keyframe at the last IMU sample, then one solve.
   FixResult addFix(TimeStamp t, const Vec3& z, S sigma) {
     using std::isfinite;
-    if (!started_) return FixResult::kNotStarted;
+    if (!started()) return FixResult::kNotStarted;
     if (!z.allFinite() || !isfinite(sigma) || !(sigma > S(0))) return FixResult::kNotFinite;
     if (t < pre_.last()) return FixResult::kOutOfOrder;
     if (t - pre_.last() > params_.max_fix_lag) return FixResult::kAheadOfImu;
     if (pre_.size() == 0) {
       // No motion since the newest keyframe: the fix is one more observation of it (the first fix
       // lands here, right after start()).
-      if (has_fix_[n_ - 1]) return FixResult::kNoMotion;
+      if (kf_[n_ - 1].hasFix()) return FixResult::kNoMotion;
       Keyframe& k = kf_[n_ - 1];
       const Keyframe saved = k;
       k.fix = z;
       k.fix_sigma = sigma;
       k.fix_dt = (t - k.t).template secondsAs<S>();
-      has_fix_[n_ - 1] = true;
       if (!solve()) {
         k = saved;
-        has_fix_[n_ - 1] = false;
         return FixResult::kSolveFailed;
       }
       return FixResult::kOk;
@@ -193,7 +193,6 @@ class ImuFixWindow {
     }
     const Keyframe& last = kf_[n_ - 1];
     kf_[n_] = Keyframe{pre_.last(), pre_.state(last.x), last.b, z, sigma, (t - pre_.last()).template secondsAs<S>()};
-    has_fix_[n_] = true;
     ++n_;
     if (!solve()) {  // the new keyframe goes; its IMU samples stay in the pre-integrator for the next fix
       --n_;
@@ -227,10 +226,7 @@ class ImuFixWindow {
     J.template block<3, 3>(0, 0) = w * Mat3::Identity();
     J.template block<3, 3>(0, 3) = (w * k.fix_dt) * Mat3::Identity();
     // ∂(R Exp(δθ) l)/∂δθ = −R [l]×
-    Mat3 lx;
-    lx << S(0), -params_.lever.z(), params_.lever.y(), params_.lever.z(), S(0), -params_.lever.x(),
-        -params_.lever.y(), params_.lever.x(), S(0);
-    J.template block<3, 3>(0, 6) = -w * R.lazyProduct(lx);
+    J.template block<3, 3>(0, 6) = -w * R.lazyProduct(lie::detail::skew(params_.lever));
     using std::sqrt;
     const S e = r.norm();
     if (params_.huber > S(0) && e > params_.huber) {  // IRLS: √ρ'(e²) on both
@@ -252,7 +248,7 @@ class ImuFixWindow {
   }
   template <class C>
   void setFix(C& c, std::size_t k) const {
-    if (!has_fix_[k]) return;
+    if (!kf_[k].hasFix()) return;
     Vec3 r;
     Eigen::Matrix<S, 3, kBlock> J;
     fixTerms(kf_[k], r, J);
@@ -275,7 +271,8 @@ class ImuFixWindow {
     if (marg_.marginalFirst(R, r)) {
       prior_R_ = R;
       prior_r_ = r;
-    } else {  // not finite: keep keyframe 1 loosely anchored rather than poisoned
+    } else {  // not finite: keep keyframe 1 loosely anchored rather than poisoned, and say so
+      ++prior_resets_;
       prior_R_.setZero();
       for (int i = 0; i < kBlock; ++i) prior_R_(i, i) = S(1) / params_.first_sigma(i);
       prior_r_.setZero();
@@ -284,7 +281,6 @@ class ImuFixWindow {
     prior_b_ = kf_[1].b;
     for (std::size_t k = 0; k + 1 < n_; ++k) {
       kf_[k] = kf_[k + 1];
-      has_fix_[k] = has_fix_[k + 1];
       if (k + 2 < n_) factors_[k] = factors_[k + 1];
     }
     --n_;
@@ -321,10 +317,8 @@ class ImuFixWindow {
   Params params_;
   Model model_;
   Pre pre_;
-  bool started_ = false;
-  std::size_t n_ = 0, marginalized_ = 0;
+  std::size_t n_ = 0, marginalized_ = 0, prior_resets_ = 0;
   std::array<Keyframe, N> kf_{};
-  std::array<bool, N> has_fix_{};
   std::array<Factor, N> factors_;  // factors_[k]: keyframe k → k+1
   BlockMat prior_R_ = BlockMat::Zero();  // the prior R (x ⊟ x̄) + r on keyframe 0, square-root form
   BlockVec prior_r_ = BlockVec::Zero();
