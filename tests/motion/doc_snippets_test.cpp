@@ -4,6 +4,7 @@
 #include <wolfpack/factor/motion_factor_blocks.hpp>
 #include <wolfpack/motion/detail/fixed_size.hpp>
 #include <wolfpack/motion/models/imu.hpp>
+#include <wolfpack/motion/models/imu_rest.hpp>
 #include <wolfpack/motion/models/odom2d.hpp>
 #include <wolfpack/motion/models/reported_covariance.hpp>
 #include <wolfpack/motion/motion_factor.hpp>
@@ -12,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -150,4 +152,26 @@ TEST_CASE("doc snippet: motion/pose_types.hpp and motion/detail/fixed_size.hpp",
   CHECK_FALSE(refused);
   CHECK(C.isApprox(A * B));
   CHECK((W.transpose() * W).isApprox(Q.inverse(), 1e-9));
+}
+
+TEST_CASE("doc snippet: motion/models/imu_rest.hpp", "[motion][docs]") {
+  using namespace wolfpack;
+  std::vector<std::pair<TimeStamp, Vector6d>> samples;  // 2 s at rest (gyro bias 0.01 on z), then a turn
+  for (int k = 0; k < 600; ++k) {
+    Vector6d u = hoverSample();
+    u(5) = k < 400 ? 0.01 + 0.003 * std::sin(1.3 * k) : 0.3;
+    samples.emplace_back(sampleTime(k), u);
+  }
+  motion::ImuRest<double>::Belief gyro_prior{Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.1)};
+  // doc-snippet: include/wolfpack/motion/models/imu_rest.hpp
+  motion::ImuRest<double> rest;                    // 0.25 s blocks, a rest of 1 s at least
+  for (const auto& [t, u] : samples)                 // u = (acc, gyro), the Imu model's order
+    if (rest.add(t, u) != motion::RestState::kCollecting) break;
+  if (rest.close() == motion::RestState::kRest)      // close(): the samples may end in the rest
+    gyro_prior = rest.updateGyroPrior(gyro_prior);   // {mean, sigma} of b_g, with the rest's
+  // doc-snippet-end
+  CHECK(rest.state() == motion::RestState::kRest);
+  CHECK((rest.end() - rest.begin()).seconds() == Approx(2.0).margin(1e-9));
+  CHECK(gyro_prior.mean.z() == Approx(0.01).margin(1e-4));
+  CHECK(gyro_prior.sigma.z() < 1e-3);
 }
