@@ -227,6 +227,33 @@ TEST_CASE("ImuFixWindow: bad fixes are refused by name and change nothing", "[so
   CHECK(std::string(solver::tiny::toString(FixResult::kOutOfOrder)) == "out of order");
 }
 
+TEST_CASE("ImuFixWindow: start() with this run's sigma is the first keyframe's prior", "[solver][tiny]") {
+  using W = ImuFixWindow<double, 10, 64>;
+  const TimeStamp t0 = TimeStamp::fromSeconds(1.0);
+  const motion::NavState<double> x0 = motion::NavState<double>::identity();
+  const Eigen::Matrix<double, 6, 1> b0 = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> u;
+  u << 0, 0, 9.81, 0.02, 0, 0;  // at rest, a roll-rate bias: gravity tilts on the accelerometer
+  auto run = [&](W& w) {
+    for (int k = 1; k <= 200; ++k) {
+      REQUIRE(w.addImu(t0 + Duration::fromMilliseconds(5 * k), u) == motion::Status::kOk);
+      if (k % 40 == 0) REQUIRE(w.addFix(t0 + Duration::fromMilliseconds(5 * k), V3::Zero(), 0.1) == FixResult::kOk);
+    }
+    return w.newest().b;
+  };
+  W a, b, firm;
+  a.start(t0, x0, b0);
+  b.start(t0, x0, b0, W::Params{}.first_sigma);
+  W::BlockVec sigma = W::Params{}.first_sigma;
+  sigma.tail<3>().setConstant(1e-6);  // a gyro bias known at rest (motion/models/imu_rest.hpp)
+  firm.start(t0, x0, b0, sigma);
+  const auto ba = run(a), bb = run(b), bf = run(firm);
+  INFO("default b_g " << ba.tail<3>().transpose() << ", firm " << bf.tail<3>().transpose());
+  CHECK(ba == bb);                     // the parameters' sigma: the same run, bit for bit
+  CHECK(ba(3) > 0.002);                // the data pull the roll-rate bias towards 0.02 (0.0042 in 1 s)
+  CHECK(std::abs(bf(3)) < 1e-4);       // a firm prior holds it
+}
+
 TEST_CASE("doc snippet: solver/tiny/sqrt_chain.hpp", "[solver][tiny][docs]") {
   using C = solver::tiny::SqrtChain<float, 15, 10, 3, 15>;
   const std::size_t n = 2, k = 0;

@@ -129,12 +129,15 @@ class ImuFixWindow {
   explicit ImuFixWindow(const Params& p = {}) : params_(p), model_(p.imu), pre_(model_) {}
 
   /// The first keyframe, at t, with the prior N(x0 ⊞ ·, diag(first_sigma²)). Resets everything.
-  void start(TimeStamp t, const State& x0, const Bias& b0) {
+  void start(TimeStamp t, const State& x0, const Bias& b0) { start(t, x0, b0, params_.first_sigma); }
+  /// The same with this run's σ of (p, v, θ, b_a, b_g), e.g. a gyro bias measured at rest
+  /// (motion/models/imu_rest.hpp); every σ must be > 0.
+  void start(TimeStamp t, const State& x0, const Bias& b0, const BlockVec& sigma) {
     kf_[0] = Keyframe{t, x0, b0};
     n_ = 1;
     marginalized_ = prior_resets_ = 0;
     prior_R_.setZero();
-    for (int i = 0; i < kBlock; ++i) prior_R_(i, i) = S(1) / params_.first_sigma(i);
+    for (int i = 0; i < kBlock; ++i) prior_R_(i, i) = S(1) / sigma(i);
     prior_r_.setZero();
     prior_x_ = x0;
     prior_b_ = b0;
