@@ -20,6 +20,8 @@
 //                           window.dot (the final window's factor graph) and tree.txt
 //   --quiet                 no progress line (there is none when stderr is not a terminal)
 //   --nees                  after each solve, the newest keyframe's pose NEES against its covariance
+//   --rest on|off           a start at rest gives the first gyro bias prior (default on; none found:
+//                           the parameters' prior, said in the output)
 #include "imu_gnss.hpp"
 #include "rover.hpp"
 
@@ -46,6 +48,7 @@ struct Cli {
   ig::Perturbation perturb;
   bool quiet = false;
   bool nees = false;
+  std::string rest = "on";
 };
 
 [[noreturn]] void usage(const std::string& why) {
@@ -96,9 +99,11 @@ Cli parse(int argc, char** argv) {
     } else if (a == "--bad-data") c.perturb.bad_data = true;
     else if (a == "--quiet") c.quiet = true;
     else if (a == "--nees") c.nees = true;
+    else if (a == "--rest") c.rest = value();
     else usage("unknown option \"" + a + "\"");
   }
   if (!c.init.empty() && c.init != "truth" && c.init != "json") usage("--init wants truth or json, got \"" + c.init + "\"");
+  if (c.rest != "on" && c.rest != "off") usage("--rest wants on or off, got \"" + c.rest + "\"");
   if (!(c.synth.rate_hz > 0) || !(c.synth.sigma > 0)) usage("--rate and --sigma must be > 0");
   return c;
 }
@@ -130,6 +135,13 @@ void summary(const ig::Inputs& in, const ig::Report& r, const Cli& cli) {
     std::printf("  heading error: online RMSE %.2f deg, leaving the window RMSE %.2f deg\n", r.online_yaw_deg.rmse(),
                 r.at_exit_yaw_deg.rmse());
   }
+  if (r.rest && r.rest->state == motion::RestState::kRest)
+    std::printf("  start at rest: %.2f s; gyro bias prior %+.5f %+.5f %+.5f rad/s, sigma %.5f %.5f %.5f (the rest's mean"
+                " fused with the parameters')\n", r.rest->seconds, r.rest->prior_mean.x(), r.rest->prior_mean.y(),
+                r.rest->prior_mean.z(), r.rest->prior_sigma.x(), r.rest->prior_sigma.y(), r.rest->prior_sigma.z());
+  else if (r.rest)
+    std::printf("  no rest at the start (%s, %.2f s): the gyro bias prior is the parameters'\n",
+                motion::toString(r.rest->state), r.rest->seconds);
   if (r.outage.n)
     std::printf("  GNSS outage %.0f s: error in it RMSE %.3f m, max %.3f m; in the 20 s after: RMSE %.3f m, max %.3f m\n",
                 cli.perturb.outage_seconds, r.outage.rmse(), r.outage.max, r.after_outage.rmse(), r.after_outage.max);
@@ -189,6 +201,7 @@ int main(int argc, char** argv) try {
   opt.init_from_truth = cli.init.empty() ? !in.truth.empty() : cli.init == "truth";
   opt.perturbation = cli.perturb;
   opt.nees = cli.nees;
+  opt.rest_prior = cli.rest == "on";
   const bool show_progress = !cli.quiet && isatty(fileno(stderr));  // a log (CI) gets no \r lines
   if (show_progress)
     opt.progress = [](double f) { std::fprintf(stderr, "\r  %3.0f %%", 100 * f); };

@@ -31,6 +31,7 @@
 #include <wolfpack/io/euroc.hpp>
 #include <wolfpack/io/position_fixes.hpp>
 #include <wolfpack/io/tum.hpp>
+#include <wolfpack/motion/models/imu_rest.hpp>
 #include <wolfpack/plugins/gnss/fix_processor.hpp>
 #include <wolfpack/plugins/imu/imu.hpp>
 #include <wolfpack/problem/problem.hpp>
@@ -165,6 +166,13 @@ struct Report {
   std::vector<double> fix_residuals_m;              // |z − (p + R l)| of the final window's fixes
   std::string profile;                              // the Profiler's table (problem/profiler.hpp)
   std::vector<double> nees;                         // RunOptions::nees: per solve, δᵀ Σ⁻¹ δ of (p, R), 6 dof
+  struct Rest {                                     // RunOptions::rest_prior: what the start's rest gave
+    motion::RestState state = motion::RestState::kCollecting;
+    double seconds = 0;                             // its length
+    Eigen::Vector3d gyro_mean = Eigen::Vector3d::Zero(), gyro_sigma = Eigen::Vector3d::Zero();
+    Eigen::Vector3d prior_mean = Eigen::Vector3d::Zero(), prior_sigma = Eigen::Vector3d::Zero();  // fused with the parameters'
+  };
+  std::optional<Rest> rest;
 };
 
 struct RunOptions {
@@ -173,6 +181,9 @@ struct RunOptions {
   std::function<void(double fraction)> progress;  // called every 1 % of the IMU samples
   std::function<void(const Estimator&)> at_end;   // the final window, before the estimator goes
   bool nees = false;  // after each solve, the newest keyframe's pose NEES against its covariance (truth needed)
+  // The run starts at rest: its gyroscope mean (motion/models/imu_rest.hpp) is a measurement of the
+  // first keyframe's gyro bias, fused with the parameters' prior. No rest found: the parameters'.
+  bool rest_prior = true;
 };
 
 /// The parameters with the first frame's values from the truth at t (its sigmas are the parameters').

@@ -161,14 +161,51 @@ void initializeFromTruth(Estimator::Params& params, const io::EurocState& x) {
   b[meta::IndexOf<key::O, Keys>].value = Eigen::Vector4d(x.q.x(), x.q.y(), x.q.z(), x.q.w());
 }
 
+namespace detail {
+// The bad-data run's IMU gaps: 0.1 s every 30 s (from the second sample) and once 1.5 s at 120 s,
+// longer than max_gap. Those samples are not sent.
+bool droppedSample(const Perturbation& bad, std::size_t k) {
+  return bad.bad_data && ((k > 0 && k % 6000 < 20) || (k >= 24000 && k < 24300));
+}
+
+// The gyro bias of a start at rest (imu_rest.hpp), fused into the first keyframe's prior on B. It
+// reads the samples the estimator is sent (the NaN and stale ones run() adds are skipped by both).
+Report::Rest applyRestPrior(const Inputs& in, const Perturbation& bad, Estimator::Params& params) {
+  motion::ImuRest<double> detector;
+  for (std::size_t k = 0; k < in.imu.size(); ++k)
+    if (!droppedSample(bad, k) && detector.add(in.imu[k].t, in.imu[k].u) != motion::RestState::kCollecting) break;
+  Report::Rest rest;
+  rest.state = detector.close();
+  rest.seconds = (detector.end() - detector.begin()).seconds();
+  if (rest.state != motion::RestState::kRest) return rest;
+  rest.gyro_mean = detector.gyroMean();
+  rest.gyro_sigma = detector.gyroSigma();
+  BlockInit& b = std::get<0>(params.sensors).dynamic_params[meta::IndexOf<key::ImuBias, ImuSensor::DynamicKeys>];
+  Vector6d value = b.value ? Vector6d(*b.value) : Vector6d::Zero();
+  Vector6d sigma = b.sigma ? Vector6d(*b.sigma) : Vector6d::Constant(-1);  // none: the rest's alone
+  const auto gyro = detector.updateGyroPrior({value.tail<3>(), sigma.tail<3>()});
+  value.tail<3>() = gyro.mean;
+  sigma.tail<3>() = gyro.sigma;
+  if (!b.sigma) sigma.head<3>().setConstant(1e3);  // a prior is on the whole block: none on b_a
+  b.value = value;
+  b.sigma = sigma;
+  rest.prior_mean = value.tail<3>();
+  rest.prior_sigma = sigma.tail<3>();
+  return rest;
+}
+}  // namespace detail
+
 Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
   using Clock = std::chrono::steady_clock;
   if (in.imu.empty()) throw std::invalid_argument("imu_gnss: no IMU samples");
   if (opt.init_from_truth && !in.truth.empty()) initializeFromTruth(params, io::interpolate(in.truth, in.imu.front().t));
   if (in.initial) initializeFromTruth(params, *in.initial);
   if (in.imu_noise) std::get<0>(params.processors).model = motion::Imu<double>(*in.imu_noise);
+  std::optional<Report::Rest> rest;
+  if (opt.rest_prior) rest = detail::applyRestPrior(in, opt.perturbation, params);
   Estimator est(params);
   Report r;
+  r.rest = rest;
   r.lever_truth = in.lever;
   r.outliers = in.outliers;
   const bool have_truth = !in.truth.empty();
@@ -227,10 +264,9 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
   const std::size_t every_percent = std::max<std::size_t>(1, in.imu.size() / 100);
   for (std::size_t k = 0; k < in.imu.size(); ++k) {
     const ImuSample& s = in.imu[k];
-    // Bad data, when asked: a 0.1 s IMU gap every 30 s and one of 1.5 s at 120 s (the samples are
-    // not sent), a NaN and a stale sample every 10 s, a NaN and a repeated fix every 50th fix.
-    if (bad.bad_data && k > 0 && k % 6000 < 20) continue;
-    if (bad.bad_data && k >= 24000 && k < 24300) continue;  // and once 1.5 s: longer than max_gap
+    // Bad data, when asked: IMU gaps (detail::droppedSample), a NaN and a stale sample every 10 s,
+    // a NaN and a repeated fix every 50th fix.
+    if (detail::droppedSample(bad, k)) continue;
     if (k > 0 && (s.t - in.imu[k - 1].t) * 2 > nominal * 3) ++r.imu_gaps;
     if (bad.bad_data && (k % 6000 == 20 || k == 24300)) ++r.imu_gaps;
     const auto t0 = Clock::now();

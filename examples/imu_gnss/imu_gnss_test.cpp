@@ -38,6 +38,8 @@ TEST_CASE("imu_gnss: the simulated default flight tracks the truth and the biase
   CHECK(r.at_exit_yaw_deg.rmse() < 2.0);  // measured 0.78°
   CHECK(accError(r).norm() < 0.05);       // measured 0.030 m/s² (x; 0.015 fixing the oldest)
   CHECK(gyroError(r).norm() < 0.005);     // measured 0.0004 rad/s
+  REQUIRE(r.rest);                        // it takes off at once: no rest, the parameters' prior
+  CHECK(r.rest->state == motion::RestState::kTooShort);
 }
 
 // Issue 11: is the reported covariance honest? The newest keyframe's pose error against its own
@@ -104,7 +106,14 @@ TEST_CASE("imu_gnss: EuRoC V1_01, clean and with 5 % outliers", "[example][imu_g
   CHECK(clean.at_exit.max < 0.35);         // measured 0.175 m
   CHECK(accError(clean).norm() < 0.15);    // measured 0.065 m/s² (z is the weak axis)
   CHECK(gyroError(clean).norm() < 0.03);   // measured 0.0007 rad/s (0.015 fixing the oldest)
-  CHECK(std::abs(gyroError(clean).z()) < 0.01);  // measured 0.0007 rad/s
+  CHECK(std::abs(gyroError(clean).z()) < 0.01);  // measured 0.0005 rad/s
+  // The heading: the 5.06 s rest at the start gives the gyro bias about gravity, which nothing else
+  // observes before the drone moves (without it: 9.05° online, 4.45° leaving).
+  REQUIRE(clean.rest);
+  CHECK(clean.rest->state == motion::RestState::kRest);
+  CHECK(clean.rest->seconds > 4.5);               // measured 5.06 s; it lifts off at 5.2 s
+  CHECK(clean.online_yaw_deg.rmse() < 3.0);       // measured 1.47°
+  CHECK(clean.at_exit_yaw_deg.rmse() < 3.0);      // measured 1.37°
 
   ig::Perturbation outliers_5;
   outliers_5.outlier_fraction = 0.05;
