@@ -11,6 +11,7 @@
 // 200 Hz IMU + 5 Hz fix estimator needs. On the host a '#' note gives the wall time per fix (median,
 // p99) and of the whole run.
 // Exit code 1 if a sample or a fix is refused or a marginalization lost its prior (the stream is clean).
+#include <wolfpack/motion/models/imu_rest.hpp>
 #include <wolfpack/solver/tiny/imu_fix_window.hpp>
 
 #include <Eigen/Geometry>
@@ -77,7 +78,25 @@ int main() {
   const TimeStamp t0 = TimeStamp::fromNanoseconds(kEurocImu[0].t_ns);
   motion::NavState<S> x0(V3(S(H.p0[0]), S(H.p0[1]), S(H.p0[2])), V3(S(H.v0[0]), S(H.v0[1]), S(H.v0[2])),
                          lie::SO3<S>(Eigen::Quaternion<S>(S(H.q0[3]), S(H.q0[0]), S(H.q0[1]), S(H.q0[2])).normalized()));
-  g_window.start(t0, x0, Window::Bias::Zero());
+  // V1_01 starts at rest: the gyroscope's mean there is the first gyro bias prior, fused with the
+  // parameters' (as the host example does by default).
+  motion::ImuRest<S> rest;
+  for (std::uint32_t k = 0; k < H.imu_count; ++k) {
+    Window::Data u;
+    for (int i = 0; i < 6; ++i) u(i) = S(kEurocImu[k].u[i]);
+    if (rest.add(TimeStamp::fromNanoseconds(kEurocImu[k].t_ns), u) != motion::RestState::kCollecting) break;
+  }
+  Window::Bias b0 = Window::Bias::Zero();
+  Window::BlockVec sigma0 = params().first_sigma;
+  if (rest.close() == motion::RestState::kRest) {
+    const auto gyro = rest.updateGyroPrior({b0.tail<3>(), sigma0.tail<3>()});
+    b0.tail<3>() = gyro.mean;
+    sigma0.tail<3>() = gyro.sigma;
+  }
+  std::printf("start at rest: %s, %.3f s; gyro bias prior %.5f %.5f %.5f sigma %.5f %.5f %.5f\n", motion::toString(rest.state()),
+              (rest.end() - rest.begin()).seconds(), double(b0(3)), double(b0(4)), double(b0(5)), double(sigma0(12)),
+              double(sigma0(13)), double(sigma0(14)));
+  g_window.start(t0, x0, b0, sigma0);
   int refused_imu = 0, refused_fix = 0, used = 0;
   double sq_online = 0, sq_leaving = 0, sq_yaw = 0;
   int n_leaving = 0, iterations = 0;
