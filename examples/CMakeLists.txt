@@ -28,9 +28,10 @@ endif()
 
 # The paper's GNSS + IMU application (README's main command): examples/imu_gnss/.
 # Its Estimator is instantiated in one TU, imu_gnss_estimator.cpp, which the program and the tests
-# link: each of them compiles only the declarations of imu_gnss.hpp.
+# link: each of them compiles only the declarations of imu_gnss.hpp. imu_gnss_tiny.cpp runs the same
+# inputs through the fixed-capacity back-end (solver/tiny/).
 if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
-  add_library(imu_gnss_estimator STATIC imu_gnss/imu_gnss_estimator.cpp)
+  add_library(imu_gnss_estimator STATIC imu_gnss/imu_gnss_estimator.cpp imu_gnss/imu_gnss_tiny.cpp)
   target_link_libraries(imu_gnss_estimator PUBLIC wolfpack::ceres wolfpack::json wolfpack::plugin_imu wolfpack::plugin_gnss)
   wolfpack_warnings(imu_gnss_estimator)
   add_executable(imu_gnss imu_gnss/imu_gnss.cpp)

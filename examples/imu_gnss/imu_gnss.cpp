@@ -22,6 +22,8 @@
 //   --nees                  after each solve, the newest keyframe's pose NEES against its covariance
 //   --rest on|off           a start at rest gives the first gyro bias prior (default on; none found:
 //                           the parameters' prior, said in the output)
+//   --backend ceres|tiny    the Problem with Ceres (default), or solver/tiny/'s fixed-capacity window
+//                           configured from the same parameters (window 10, lever arm fixed, clean data)
 #include "imu_gnss.hpp"
 #include "rover.hpp"
 
@@ -49,6 +51,7 @@ struct Cli {
   bool quiet = false;
   bool nees = false;
   std::string rest = "on";
+  std::string backend = "ceres";
 };
 
 [[noreturn]] void usage(const std::string& why) {
@@ -100,10 +103,12 @@ Cli parse(int argc, char** argv) {
     else if (a == "--quiet") c.quiet = true;
     else if (a == "--nees") c.nees = true;
     else if (a == "--rest") c.rest = value();
+    else if (a == "--backend") c.backend = value();
     else usage("unknown option \"" + a + "\"");
   }
   if (!c.init.empty() && c.init != "truth" && c.init != "json") usage("--init wants truth or json, got \"" + c.init + "\"");
   if (c.rest != "on" && c.rest != "off") usage("--rest wants on or off, got \"" + c.rest + "\"");
+  if (c.backend != "ceres" && c.backend != "tiny") usage("--backend wants ceres or tiny, got \"" + c.backend + "\"");
   if (!(c.synth.rate_hz > 0) || !(c.synth.sigma > 0)) usage("--rate and --sigma must be > 0");
   return c;
 }
@@ -173,7 +178,7 @@ void summary(const ig::Inputs& in, const ig::Report& r, const Cli& cli) {
   std::printf("  IMU process()+state(t): median %.2f us, p99 %.2f us, max %.1f us\n", r.imu_latency_us.median,
               r.imu_latency_us.p99, r.imu_latency_us.max);
   std::printf("  wall %.2f s for %.1f s of data: %.0fx faster than real time\n", r.wall_seconds, r.data_seconds, r.realtimeFactor());
-  std::printf("  profile (wall time per call):\n%s", r.profile.c_str());
+  if (!r.profile.empty()) std::printf("  profile (wall time per call):\n%s", r.profile.c_str());
   std::printf("  data, by processor:\n%s", r.health.c_str());
   printRefusals("IMU", r.refused.imu);
   printRefusals("GNSS", r.refused.gnss);
@@ -224,7 +229,7 @@ int main(int argc, char** argv) try {
     for (const std::string& k : keys) named += (named.empty() ? "" : ", ") + k;
     std::printf("  IMU model: the data's figures%s%s\n", keys.empty() ? "" : ", from the parameters: ", named.c_str());
   }
-  const ig::Report r = ig::run(in, params, opt);
+  const ig::Report r = cli.backend == "tiny" ? ig::runTiny(in, params, opt) : ig::run(in, params, opt);
   if (show_progress) std::fprintf(stderr, "\r        \r");
   summary(in, r, cli);
   if (!in.fixes.empty() && r.fixes == 0) {  // e.g. µs stamps read as ns: a run of dead reckoning, not a result

@@ -192,6 +192,24 @@ void initializeFromTruth(Estimator::Params& params, const io::EurocState& x);
 /// Every sample through the estimator in time order, one solve per new keyframe (see the top).
 Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt = {});
 
+/// The same inputs through the fixed-capacity back-end, solver::tiny::ImuFixWindow<double, 10>
+/// (imu_gnss_tiny.cpp), configured from the same parameters: the first frame's and the bias's priors,
+/// the IMU model, the lever arm (fixed), the fix loss's Huber scale. It needs the window to be 10,
+/// marginalized, the lever arm fixed, and a clean stream with a fix at least every 64 IMU samples
+/// (std::invalid_argument otherwise, naming which): it makes keyframes at fixes only. Its solve_ms is
+/// per fix (keyframe, marginalization, solve); refusals are in `health`.
+Report runTiny(const Inputs& in, Estimator::Params params, const RunOptions& opt = {});
+
+/// What both runs do to the parameters first: the first frame from the truth (or the data), the
+/// data's IMU model, the rest prior (RunOptions::rest_prior).
+std::optional<Report::Rest> prepareParams(const Inputs& in, Estimator::Params& params, const RunOptions& opt);
+
+/// |heading of a − heading of b| [deg], about the world's z.
+inline double yawErrorDeg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+  const Eigen::Vector3d x = (a * b.conjugate()) * Eigen::Vector3d::UnitX();  // heading of a in b's
+  return std::abs(std::atan2(x.y(), x.x())) * 180.0 / 3.14159265358979323846;
+}
+
 // --- the soak: a long run, streamed, with memory and latency over time ----------------------------
 struct SoakOptions {
   double seconds = 3600;      // of data

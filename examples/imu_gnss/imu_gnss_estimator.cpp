@@ -140,10 +140,6 @@ void perturb(Inputs& in, const Perturbation& p) {
 }
 
 namespace detail {
-inline double yawErrorDeg(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  const Eigen::Vector3d x = (a * b.conjugate()) * Eigen::Vector3d::UnitX();  // heading of a in b's
-  return std::abs(std::atan2(x.y(), x.x())) * 180.0 / 3.14159265358979323846;
-}
 template <class E>
 KeyframeEstimate readFrame(const E& est, tree::Handle<typename E::FrameT> h) {
   const auto& f = *est.tree().frame(h);
@@ -195,14 +191,18 @@ Report::Rest applyRestPrior(const Inputs& in, const Perturbation& bad, Estimator
 }
 }  // namespace detail
 
-Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
-  using Clock = std::chrono::steady_clock;
+std::optional<Report::Rest> prepareParams(const Inputs& in, Estimator::Params& params, const RunOptions& opt) {
   if (in.imu.empty()) throw std::invalid_argument("imu_gnss: no IMU samples");
   if (opt.init_from_truth && !in.truth.empty()) initializeFromTruth(params, io::interpolate(in.truth, in.imu.front().t));
   if (in.initial) initializeFromTruth(params, *in.initial);
   if (in.imu_noise) std::get<0>(params.processors).model = motion::Imu<double>(*in.imu_noise);
-  std::optional<Report::Rest> rest;
-  if (opt.rest_prior) rest = detail::applyRestPrior(in, opt.perturbation, params);
+  if (!opt.rest_prior) return std::nullopt;
+  return detail::applyRestPrior(in, opt.perturbation, params);
+}
+
+Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
+  using Clock = std::chrono::steady_clock;
+  const std::optional<Report::Rest> rest = prepareParams(in, params, opt);
   Estimator est(params);
   Report r;
   r.rest = rest;
@@ -238,7 +238,7 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
       const io::EurocState x = truthAt(last.t);
       const KeyframeEstimate e = detail::readFrame(est, est.tree().lastFrame());
       r.online.add((e.p - x.p).norm());
-      r.online_yaw_deg.add(detail::yawErrorDeg(e.q, x.q));
+      r.online_yaw_deg.add(yawErrorDeg(e.q, x.q));
       if (opt.nees) {
         // δ = truth ⊖ estimate in the blocks' tangents (p: vector, R: right, R = R̂ Exp(δθ)).
         const tree::NodeRef kf = Estimator::TreeT::ref(est.tree().lastFrame());
@@ -326,7 +326,7 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
       const io::EurocState x = truthAt(t);
       const double err = (e.p - x.p).norm();
       r.at_exit.add(err);
-      r.at_exit_yaw_deg.add(detail::yawErrorDeg(e.q, x.q));
+      r.at_exit_yaw_deg.add(yawErrorDeg(e.q, x.q));
       if (has_outage && t >= outage_a && t < outage_b) r.outage.add(err);
       if (has_outage && t >= outage_b && t < outage_b + Duration::fromSeconds(20)) r.after_outage.add(err);
     }

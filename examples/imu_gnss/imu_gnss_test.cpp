@@ -125,6 +125,31 @@ TEST_CASE("imu_gnss: EuRoC V1_01, clean and with 5 % outliers", "[example][imu_g
   CHECK(outliers.online.rmse() < 1.5 * clean.online.rmse());    // measured ×1.14
 }
 
+// Issue 11: the fixed-capacity back-end (solver/tiny/) on the same inputs and parameters as the
+// Problem on Ceres, window 10: the same estimate (the same factors, both marginalizing), and what it
+// cannot do is refused by name.
+TEST_CASE("imu_gnss: EuRoC V1_01, window 10, the tiny back-end gives the Ceres back-end's estimate", "[example][imu_gnss][data]") {
+  const ig::Inputs in = eurocV101();
+  ig::Estimator::Params p = defaults();
+  CHECK_THROWS_WITH(ig::runTiny(in, p), Catch::Contains("window must be 10"));
+  p.manager.window = 10;
+  const ig::Report ceres = ig::run(in, p), tiny = ig::runTiny(in, p);
+  INFO("ceres " << ceres.online.rmse() << " / " << ceres.at_exit.rmse() << " / " << ceres.online_yaw_deg.rmse()
+                << ", tiny " << tiny.online.rmse() << " / " << tiny.at_exit.rmse() << " / " << tiny.online_yaw_deg.rmse());
+  CHECK(tiny.failed_solves == 0);
+  CHECK(tiny.keyframes == ceres.keyframes);  // 724: one per fix
+  CHECK(std::abs(tiny.online.rmse() - ceres.online.rmse()) < 1e-3);          // measured 0.16118 / 0.16112 m
+  CHECK(std::abs(tiny.at_exit.rmse() - ceres.at_exit.rmse()) < 1e-3);        // 0.08097 / 0.08097 m
+  CHECK(std::abs(tiny.online_yaw_deg.rmse() - ceres.online_yaw_deg.rmse()) < 0.05);  // 1.4534 / 1.4534°
+  CHECK((tiny.bias - ceres.bias).norm() < 1e-3);
+  CHECK(tiny.health.find("724 of 724 fixes used") != std::string::npos);
+  ig::RunOptions bad;
+  bad.perturbation.bad_data = true;
+  CHECK_THROWS_WITH(ig::runTiny(in, p, bad), Catch::Contains("clean streams only"));
+  p.manager.oldest = OldestPolicy::kFix;
+  CHECK_THROWS_WITH(ig::runTiny(in, p), Catch::Contains("must be marginalized"));
+}
+
 TEST_CASE("imu_gnss: EuRoC V1_01 through a 20 s outage, with bad data counted", "[example][imu_gnss][data]") {
   ig::Inputs in = eurocV101();
   ig::Perturbation p;
