@@ -25,6 +25,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tiny_window_bench.cpp)
   target_include_directories(tiny_window_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endif()
 
+# The two back-ends, the Problem on Ceres and solver/tiny/, on the same EuRoC window (issue 11).
+if(TARGET imu_gnss_estimator AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/backends_bench.cpp)
+  wolfpack_add_benchmark(backends_bench backends_bench.cpp)
+  target_link_libraries(backends_bench PRIVATE imu_gnss_estimator)
+  target_compile_definitions(backends_bench PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}"
+                             WOLFPACK_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+endif()
+
 # Pose graphs to SE-Sync's optimum: wolfpack's solve against Ceres used directly (issue 12).
 if(TARGET pose_graph_run AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/pose_graph_bench.cpp)
   wolfpack_add_benchmark(pose_graph_bench pose_graph_bench.cpp)

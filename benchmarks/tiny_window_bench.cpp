@@ -5,8 +5,7 @@
 // constant biases) and 5 Hz fixes with 0.1 m noise. The window is filled first (30 s) so every
 // measured fix marginalizes; one iteration is one fix cycle, timed around addFix() only
 // (UseManualTime), the 40 IMU samples before it not counted. "iterations" counts Gauss–Newton steps per
-// solve. For the Ceres-backed Problem on a window of the same shape see problem_bench (IMU + pose
-// fixes) and examples/imu_gnss/README.md (the same EuRoC inputs: 0.40 ms per solve, window 10).
+// solve. Both back-ends (this one and the Problem on Ceres) on the same EuRoC window: backends_bench.
 #include <wolfpack/solver/tiny/imu_fix_window.hpp>
 
 #include <benchmark/benchmark.h>
