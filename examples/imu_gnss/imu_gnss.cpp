@@ -173,6 +173,10 @@ void summary(const ig::Inputs& in, const ig::Report& r, const Cli& cli) {
     std::printf("  newest keyframe's pose NEES (6 dof): mean %.2f over %zu solves (band of the mean [%.2f, %.2f]); "
                 "%.0f %% inside the per-keyframe 95 %% interval [1.24, 14.45]\n",
                 mean, r.nees.size(), 6 - half, 6 + half, 100 * inside);
+    double ms = 0;  // the RMSE a consistent estimator expects: √(mean of tr Σ_pp)
+    for (double v : r.reported_p_sigma) ms += v * v / static_cast<double>(r.reported_p_sigma.size());
+    std::printf("  the back-end's own position sigma of the newest keyframe (sqrt tr Sigma_pp): RMS %.3f m"
+                " (the online RMSE it expects)\n", std::sqrt(ms));
   }
   std::printf("  solve per keyframe: median %.2f ms, p99 %.2f ms, max %.2f ms\n", r.solve_ms.median, r.solve_ms.p99, r.solve_ms.max);
   std::printf("  IMU process()+state(t): median %.2f us, p99 %.2f us, max %.1f us\n", r.imu_latency_us.median,

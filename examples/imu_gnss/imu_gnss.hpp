@@ -166,6 +166,7 @@ struct Report {
   std::vector<double> fix_residuals_m;              // |z − (p + R l)| of the final window's fixes
   std::string profile;                              // the Profiler's table (problem/profiler.hpp)
   std::vector<double> nees;                         // RunOptions::nees: per solve, δᵀ Σ⁻¹ δ of (p, R), 6 dof
+  std::vector<double> reported_p_sigma;             // and √tr Σ_pp [m], what the back-end says its error is
   struct Rest {                                     // RunOptions::rest_prior: what the start's rest gave
     motion::RestState state = motion::RestState::kCollecting;
     double seconds = 0;                             // its length

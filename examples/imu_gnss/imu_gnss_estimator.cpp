@@ -249,6 +249,7 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
           Vector6d d;
           d << x.p - e.p, lie::SO3d(e.q).inverse().compose(lie::SO3d(x.q)).log();
           r.nees.push_back(d.dot(P.ldlt().solve(d)));
+          r.reported_p_sigma.push_back(std::sqrt(P.topLeftCorner<3, 3>().trace()));
         }
       }
     }

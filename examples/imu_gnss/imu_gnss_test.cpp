@@ -60,6 +60,12 @@ TEST_CASE("imu_gnss: the marginalizing window's covariance is consistent (NEES)"
   CHECK(inside <= 0.99);  // nor inflated
   CHECK(mean > 5.0);
   CHECK(mean < 7.2);
+  // The error it reports is the error it makes: the RMS of √tr Σ_pp against the online RMSE.
+  REQUIRE(r.reported_p_sigma.size() == 300);
+  double ms = 0;
+  for (double v : r.reported_p_sigma) ms += v * v / 300.0;
+  INFO("reported " << std::sqrt(ms) << " m, online RMSE " << r.online.rmse() << " m");
+  CHECK(std::abs(std::sqrt(ms) / r.online.rmse() - 1) < 0.1);  // measured 0.161 / 0.164 m
 }
 
 TEST_CASE("imu_gnss: fixes written to CSV replay the run exactly", "[example][imu_gnss]") {
