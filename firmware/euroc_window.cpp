@@ -6,6 +6,7 @@
 // with; double: WOLFPACK_DEMO_SCALAR=double, to see what float costs). Prints every 50th keyframe
 // (time, position, heading) and the run's errors against the ground truth: online (the newest
 // keyframe after each solve, at the fix's stamp), as each keyframe leaves the window, and the heading.
+// The first gyro bias prior comes from the run's rest at the start (motion/models/imu_rest.hpp).
 // Under ICOUNT the board adds '#' notes: instructions per IMU sample and per fix (mean, max), the stack
 // high-water mark of the loop and the estimator's RAM; from those, the share of a 168 MHz M4F that a
 // 200 Hz IMU + 5 Hz fix estimator needs. On the host a '#' note gives the wall time per fix (median,

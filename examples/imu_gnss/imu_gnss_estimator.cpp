@@ -165,7 +165,8 @@ bool droppedSample(const Perturbation& bad, std::size_t k) {
 }
 
 // The gyro bias of a start at rest (imu_rest.hpp), fused into the first keyframe's prior on B. It
-// reads the samples the estimator is sent (the NaN and stale ones run() adds are skipped by both).
+// reads the samples the estimator is sent, less the NaN and stale ones run() injects (which the
+// detector would skip as the estimator refuses them).
 Report::Rest applyRestPrior(const Inputs& in, const Perturbation& bad, Estimator::Params& params) {
   motion::ImuRest<double> detector;
   for (std::size_t k = 0; k < in.imu.size(); ++k)

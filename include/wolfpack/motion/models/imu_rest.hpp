@@ -9,7 +9,7 @@
 //
 // Why: heading is unobservable while a platform rests, and so is the bias about gravity; with no
 //   prior on it the heading drifts at b_g until motion makes it observable (EuRoC V1_01: 0.077 rad/s,
-//   42° at 10 s). Static initialization is what VINS-Mono, OpenVINS and Kalibr do for the same reason.
+//   42° at 10 s). OpenVINS's static initializer does the same for the same reason.
 //
 // Minimal use:
 //   motion::ImuRest<double> rest;                    // 0.25 s blocks, a rest of 1 s at least
