@@ -140,12 +140,12 @@ void summary(const ig::Inputs& in, const ig::Report& r, const Cli& cli) {
     std::printf("  heading error: online RMSE %.2f deg, leaving the window RMSE %.2f deg\n", r.online_yaw_deg.rmse(),
                 r.at_exit_yaw_deg.rmse());
   }
-  if (r.rest && r.rest->state == motion::RestState::kRest)
+  if (r.rest && r.rest->applied)
     std::printf("  start at rest: %.2f s; gyro bias prior %+.5f %+.5f %+.5f rad/s, sigma %.5f %.5f %.5f (the rest's mean"
                 " fused with the parameters')\n", r.rest->seconds, r.rest->prior_mean.x(), r.rest->prior_mean.y(),
                 r.rest->prior_mean.z(), r.rest->prior_sigma.x(), r.rest->prior_sigma.y(), r.rest->prior_sigma.z());
   else if (r.rest)
-    std::printf("  no rest at the start (%s, %.2f s): the gyro bias prior is the parameters'\n",
+    std::printf("  no rest prior (the rest at the start: %s, %.2f s): the gyro bias prior is the parameters'\n",
                 motion::toString(r.rest->state), r.rest->seconds);
   if (r.outage.n)
     std::printf("  GNSS outage %.0f s: error in it RMSE %.3f m, max %.3f m; in the 20 s after: RMSE %.3f m, max %.3f m\n",

@@ -34,6 +34,7 @@
 #include <wolfpack/motion/models/imu_rest.hpp>
 #include <wolfpack/plugins/gnss/fix_processor.hpp>
 #include <wolfpack/plugins/imu/imu.hpp>
+#include <wolfpack/plugins/imu/rest_prior.hpp>
 #include <wolfpack/problem/problem.hpp>
 #include <wolfpack/problem/tree_manager.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
@@ -169,6 +170,7 @@ struct Report {
   std::vector<double> reported_p_sigma;             // and √tr Σ_pp [m], what the back-end says its error is
   struct Rest {                                     // RunOptions::rest_prior: what the start's rest gave
     motion::RestState state = motion::RestState::kCollecting;
+    bool applied = false;                           // the bias prior was changed (plugins/imu/rest_prior.hpp)
     double seconds = 0;                             // its length
     Eigen::Vector3d gyro_mean = Eigen::Vector3d::Zero(), gyro_sigma = Eigen::Vector3d::Zero();
     Eigen::Vector3d prior_mean = Eigen::Vector3d::Zero(), prior_sigma = Eigen::Vector3d::Zero();  // fused with the parameters'

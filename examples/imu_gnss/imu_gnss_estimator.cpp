@@ -167,7 +167,7 @@ bool droppedSample(const Perturbation& bad, std::size_t k) {
 // The gyro bias of a start at rest (imu_rest.hpp), fused into the first keyframe's prior on B. It
 // reads the samples the estimator is sent, less the NaN and stale ones run() injects (which the
 // detector would skip as the estimator refuses them).
-Report::Rest applyRestPrior(const Inputs& in, const Perturbation& bad, Estimator::Params& params) {
+Report::Rest restPrior(const Inputs& in, const Perturbation& bad, Estimator::Params& params) {
   motion::ImuRest<double> detector;
   for (std::size_t k = 0; k < in.imu.size(); ++k)
     if (!droppedSample(bad, k) && detector.add(in.imu[k].t, in.imu[k].u) != motion::RestState::kCollecting) break;
@@ -178,16 +178,10 @@ Report::Rest applyRestPrior(const Inputs& in, const Perturbation& bad, Estimator
   rest.gyro_mean = detector.gyroMean();
   rest.gyro_sigma = detector.gyroSigma();
   BlockInit& b = std::get<0>(params.sensors).dynamic_params[meta::IndexOf<key::ImuBias, ImuSensor::DynamicKeys>];
-  Vector6d value = b.value ? Vector6d(*b.value) : Vector6d::Zero();
-  Vector6d sigma = b.sigma ? Vector6d(*b.sigma) : Vector6d::Constant(-1);  // none: the rest's alone
-  const auto gyro = detector.updateGyroPrior({value.tail<3>(), sigma.tail<3>()});
-  value.tail<3>() = gyro.mean;
-  sigma.tail<3>() = gyro.sigma;
-  if (!b.sigma) sigma.head<3>().setConstant(1e3);  // a prior is on the whole block: none on b_a
-  b.value = value;
-  b.sigma = sigma;
-  rest.prior_mean = value.tail<3>();
-  rest.prior_sigma = sigma.tail<3>();
+  rest.applied = applyRestPrior(b, detector);  // plugins/imu/rest_prior.hpp
+  if (!rest.applied) return rest;
+  rest.prior_mean = b.value->tail<3>();
+  rest.prior_sigma = b.sigma->tail<3>();
   return rest;
 }
 }  // namespace detail
@@ -198,7 +192,7 @@ std::optional<Report::Rest> prepareParams(const Inputs& in, Estimator::Params& p
   if (in.initial) initializeFromTruth(params, *in.initial);
   if (in.imu_noise) std::get<0>(params.processors).model = motion::Imu<double>(*in.imu_noise);
   if (!opt.rest_prior) return std::nullopt;
-  return detail::applyRestPrior(in, opt.perturbation, params);
+  return detail::restPrior(in, opt.perturbation, params);
 }
 
 Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {

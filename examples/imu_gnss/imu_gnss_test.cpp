@@ -117,6 +117,7 @@ TEST_CASE("imu_gnss: EuRoC V1_01, clean and with 5 % outliers", "[example][imu_g
   // observes before the drone moves (without it: 9.05° online, 4.45° leaving).
   REQUIRE(clean.rest);
   CHECK(clean.rest->state == motion::RestState::kRest);
+  CHECK(clean.rest->applied);
   CHECK(clean.rest->seconds > 4.5);               // measured 5.06 s; it lifts off at 5.2 s
   CHECK(clean.online_yaw_deg.rmse() < 3.0);       // measured 1.47°
   CHECK(clean.at_exit_yaw_deg.rmse() < 3.0);      // measured 1.37°
