@@ -6,7 +6,8 @@
 // each time its buffer of kCapacity samples fills — the reset is inside the timed region, as it is in
 // a real processor at each keyframe. Time is in ms per 10⁶ samples, i.e. ns per sample; the
 // "per_sample" counter says the same in seconds.
-//   kAll:   Δ̄, its covariance Q_Δ and the calibration Jacobian J_Δ_c;   kDelta: Δ̄ only.
+//   kAll:   Δ̄, its covariance Q_Δ and the calibration Jacobian J_Δ_c;   kDelta: Δ̄ only;
+//   kDeltaCalib (delta_calib): Δ̄ and J_Δ_c, no covariance.
 //   imu_generic: the IMU through the paper's dense pipeline (referenceStep), for the fused/generic ratio.
 //   imu_dense15_heap: an external-style baseline — the same IMU Jacobians, then a heap-allocated
 //     (Eigen::MatrixXd) 15×15 covariance propagation P ← F P Fᵀ + G Q Gᵀ over (Δ, b) per sample and a
@@ -438,6 +439,7 @@ void QueryImuAtTime(benchmark::State& state) {
   const auto ms = benchmark::kMillisecond;
   RegisterBenchmark("stream/imu/all/double", StreamImu<Track::kAll>)->Unit(ms);
   RegisterBenchmark("stream/imu/delta/double", StreamImu<Track::kDelta>)->Unit(ms);
+  RegisterBenchmark("stream/imu/delta_calib/double", StreamImu<Track::kDeltaCalib>)->Unit(ms);
   RegisterBenchmark("stream/imu_body_frame/all/double", StreamImuBodyFrame<Track::kAll>)->Unit(ms);
   RegisterBenchmark("stream/imu/all/float", StreamImuFloat<Track::kAll>)->Unit(ms);
   RegisterBenchmark("stream/imu/delta/float", StreamImuFloat<Track::kDelta>)->Unit(ms);

@@ -134,6 +134,19 @@ TEMPLATE_LIST_TEST_CASE("motion: J_delta_calib is the derivative of whole re-int
   }
 }
 
+TEMPLATE_LIST_TEST_CASE("motion: Track::kDeltaCalib keeps kAll's delta and calibration Jacobian, no covariance",
+                        "[motion][preintegrator]", AllModels) {
+  using Fx = typename TestType::Fx;
+  using Pre = typename TestType::template Pre<128>;
+  using PreDeltaCalib = typename TestType::template Pre<128, motion::Track::kDeltaCalib>;
+  const auto us = samples<Fx, typename Pre::Data>(100, 23);
+  const auto all = integrated<Pre, Fx>(us, Fx::calib());
+  const auto dc = integrated<PreDeltaCalib, Fx>(us, Fx::calib());
+  CHECK(dc.delta().minus(all.delta()).norm() == 0.0);            // the same arithmetic, bit for bit
+  CHECK((dc.jacobianCalib() - all.jacobianCalib()).norm() == 0.0);
+  CHECK(dc.covariance().isZero(0.0));
+}
+
 TEMPLATE_LIST_TEST_CASE("motion: propagated covariance matches a Monte Carlo of noisy integrations", "[motion][preintegrator]",
                         AllModels) {
   using Fx = typename TestType::Fx;

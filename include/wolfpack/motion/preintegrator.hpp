@@ -27,7 +27,9 @@
 // both, an increment (odometry, wheel angles) is divided as a constant twist would divide it.
 //
 // Invariants: no heap allocation after construction, no exceptions; a refused call (a Status other
-// than kOk) changes nothing. Track::kDelta integrates Δ̄ only (no covariance, no J_Δ_c).
+// than kOk) changes nothing. Track::kDelta integrates Δ̄ only (no covariance, no J_Δ_c);
+// Track::kDeltaCalib Δ̄ and J_Δ_c (calibration correction without a covariance: covariance() and
+// result().covariance stay zero, for a caller that keeps its own).
 //
 // WARNING
 //  * state() uses Δ̄ (the delta at c̄); correctedDelta(c) applies the first-order calibration
@@ -49,7 +51,7 @@
 namespace wolfpack::motion {
 
 /// What to integrate besides the delta.
-enum class Track { kAll, kDelta };
+enum class Track { kAll, kDelta, kDeltaCalib };
 
 template <class Model>
 struct PreintegratorParams {
@@ -311,7 +313,7 @@ class Preintegrator {
 
   void step(S dt, const Data& u) {
     DeltaCov* Q = kTrack == Track::kAll ? &cov_ : nullptr;
-    CalibJac* J = kTrack == Track::kAll ? &J_calib_ : nullptr;
+    CalibJac* J = kTrack != Track::kDelta ? &J_calib_ : nullptr;
     if constexpr (HasFusedStep<Model>)
       model_.step(delta_, Q, J, u, calib_, dt);
     else
