@@ -172,7 +172,6 @@ struct Report {
     motion::RestState state = motion::RestState::kCollecting;
     bool applied = false;                           // the bias prior was changed (plugins/imu/rest_prior.hpp)
     double seconds = 0;                             // its length
-    Eigen::Vector3d gyro_mean = Eigen::Vector3d::Zero(), gyro_sigma = Eigen::Vector3d::Zero();
     Eigen::Vector3d prior_mean = Eigen::Vector3d::Zero(), prior_sigma = Eigen::Vector3d::Zero();  // fused with the parameters'
   };
   std::optional<Rest> rest;
@@ -202,6 +201,11 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt = {
 /// (std::invalid_argument otherwise, naming which): it makes keyframes at fixes only. Its solve_ms is
 /// per fix (keyframe, marginalization, solve); refusals are in `health`.
 Report runTiny(const Inputs& in, Estimator::Params params, const RunOptions& opt = {});
+
+/// What both runs do with the truth at the end: each keyframe of r.trajectory (as it left the window)
+/// into at_exit, at_exit_yaw_deg and, with an outage in `p`, outage and after_outage; bias_truth at
+/// `newest`. Nothing without a truth.
+void scoreAgainstTruth(const Inputs& in, const Perturbation& p, TimeStamp newest, Report& r);
 
 /// What both runs do to the parameters first: the first frame from the truth (or the data), the
 /// data's IMU model, the rest prior (RunOptions::rest_prior).

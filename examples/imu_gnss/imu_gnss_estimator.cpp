@@ -175,8 +175,6 @@ Report::Rest restPrior(const Inputs& in, const Perturbation& bad, Estimator::Par
   rest.state = detector.close();
   rest.seconds = (detector.end() - detector.begin()).seconds();
   if (rest.state != motion::RestState::kRest) return rest;
-  rest.gyro_mean = detector.gyroMean();
-  rest.gyro_sigma = detector.gyroSigma();
   BlockInit& b = std::get<0>(params.sensors).dynamic_params[meta::IndexOf<key::ImuBias, ImuSensor::DynamicKeys>];
   rest.applied = applyRestPrior(b, detector);  // plugins/imu/rest_prior.hpp
   if (!rest.applied) return rest;
@@ -195,6 +193,24 @@ std::optional<Report::Rest> prepareParams(const Inputs& in, Estimator::Params& p
   return detail::restPrior(in, opt.perturbation, params);
 }
 
+void scoreAgainstTruth(const Inputs& in, const Perturbation& p, TimeStamp newest, Report& r) {
+  if (in.truth.empty()) return;
+  const bool has_outage = !in.fixes.empty() && p.outage_start >= 0;
+  const TimeStamp outage_a = has_outage ? in.fixes.front().t + Duration::fromSeconds(p.outage_start) : TimeStamp{};
+  const TimeStamp outage_b = outage_a + Duration::fromSeconds(has_outage ? p.outage_seconds : 0.0);
+  for (const auto& [ns, e] : r.trajectory) {
+    const TimeStamp t = TimeStamp::fromNanoseconds(ns);
+    const io::EurocState x = io::interpolate(in.truth, t);
+    const double err = (e.p - x.p).norm();
+    r.at_exit.add(err);
+    r.at_exit_yaw_deg.add(yawErrorDeg(e.q, x.q));
+    if (has_outage && t >= outage_a && t < outage_b) r.outage.add(err);
+    if (has_outage && t >= outage_b && t < outage_b + Duration::fromSeconds(20)) r.after_outage.add(err);
+  }
+  const io::EurocState x = io::interpolate(in.truth, newest);
+  r.bias_truth = (Vector6d() << x.b_a, x.b_g).finished();
+}
+
 Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
   using Clock = std::chrono::steady_clock;
   const std::optional<Report::Rest> rest = prepareParams(in, params, opt);
@@ -205,9 +221,6 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
   r.outliers = in.outliers;
   const bool have_truth = !in.truth.empty();
   auto truthAt = [&](TimeStamp t) { return io::interpolate(in.truth, t); };
-  const bool has_outage = !in.fixes.empty() && opt.perturbation.outage_start >= 0;
-  const TimeStamp outage_a = has_outage ? in.fixes.front().t + Duration::fromSeconds(opt.perturbation.outage_start) : TimeStamp{};
-  const TimeStamp outage_b = outage_a + Duration::fromSeconds(has_outage ? opt.perturbation.outage_seconds : 0.0);
 
   std::vector<double> solve_ms, latency_us;
   solve_ms.reserve(in.fixes.size() + 1024);
@@ -315,27 +328,12 @@ Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt) {
   prof.print(table);
   r.profile = table.str();
 
-  // Errors of each keyframe as it left the window (the ones still in it: as they are now).
-  if (have_truth) {
-    for (const auto& [ns, e] : r.trajectory) {
-      const TimeStamp t = TimeStamp::fromNanoseconds(ns);
-      const io::EurocState x = truthAt(t);
-      const double err = (e.p - x.p).norm();
-      r.at_exit.add(err);
-      r.at_exit_yaw_deg.add(yawErrorDeg(e.q, x.q));
-      if (has_outage && t >= outage_a && t < outage_b) r.outage.add(err);
-      if (has_outage && t >= outage_b && t < outage_b + Duration::fromSeconds(20)) r.after_outage.add(err);
-    }
-  }
   // Calibration: the newest keyframe's bias, the sensor's lever arm.
   const auto last = est.tree().lastFrame();
   est.tree().captures<0>().forEach([&](auto, const auto& c) {
     if (c.frame == last && c.blocks.template active<key::ImuBias>()) r.bias = c.blocks.state.template get<key::ImuBias>().coeffs();
   });
-  if (have_truth) {
-    const io::EurocState x = truthAt(est.tree().frame(last)->t);
-    r.bias_truth = (Vector6d() << x.b_a, x.b_g).finished();
-  }
+  scoreAgainstTruth(in, opt.perturbation, est.tree().frame(last)->t, r);
   const Eigen::Vector3d lever = est.tree().sensor<1>().blocks.state.get<key::ExtrinsicP>().coeffs();
   r.lever = lever;
   // The final window's fix residuals, in metres.

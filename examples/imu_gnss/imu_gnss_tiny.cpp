@@ -135,17 +135,8 @@ Report runTiny(const Inputs& in, Estimator::Params params, const RunOptions& opt
   r.solve_ms = quantiles(solve_ms);
   r.imu_latency_us = quantiles(latency_us);
   for (std::size_t i = 0; i < w->size(); ++i) r.trajectory[w->keyframe(i).t.ns()] = estimate(w->keyframe(i));
-  if (have_truth)
-    for (const auto& [ns, e] : r.trajectory) {
-      const io::EurocState x = truthAt(TimeStamp::fromNanoseconds(ns));
-      r.at_exit.add((e.p - x.p).norm());
-      r.at_exit_yaw_deg.add(yawErrorDeg(e.q, x.q));
-    }
   r.bias = w->newest().b;
-  if (have_truth) {
-    const io::EurocState x = truthAt(w->newest().t);
-    r.bias_truth = (Vector6d() << x.b_a, x.b_g).finished();
-  }
+  scoreAgainstTruth(in, opt.perturbation, w->newest().t, r);
   for (std::size_t i = 0; i < w->size(); ++i) {
     const Window::Keyframe& k = w->keyframe(i);
     if (k.hasFix()) r.fix_residuals_m.push_back((k.fix - (k.x.p() + k.fix_dt * k.x.v() + k.x.R.rotation() * wp.lever)).norm());
