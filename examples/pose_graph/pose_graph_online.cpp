@@ -92,10 +92,6 @@ OnlineResult runAs(const io::G2oGraph& file, const OnlineOptions& o) {
     poses.push_back({k.state.template get<key::P>(), k.state.template get<key::O>()});
   r.final_chi2 = pg::g2oChi2(graph, poses);
 
-  const auto b0 = Clock::now();
-  const auto batch = pg::solve(graph, pg::chordalInit(graph), pg::Objective::kInformation, o.final_backend);
-  r.batch_seconds = std::chrono::duration<double>(Clock::now() - b0).count();
-  r.batch_chi2 = pg::g2oChi2(graph, batch.poses);
   return r;
 }
 
@@ -104,8 +100,16 @@ OnlineResult runAs(const io::G2oGraph& file, const OnlineOptions& o) {
 OnlineResult runOnline(const std::string& g2o_path, const OnlineOptions& options) {
   if (options.solve_every == 0) throw std::invalid_argument("pose_graph online: solve_every must be at least 1");
   const io::G2oGraph file = io::readG2o(g2o_path);
-  if (file.dim == 3) return runAs<Space3d>(file, options);
-  return runAs<Space2d>(file, options);
+  OnlineResult r = file.dim == 3 ? runAs<Space3d>(file, options) : runAs<Space2d>(file, options);
+  // The batch optimum to compare with: run()'s solve (pose_graph_run.cpp instantiates it; not again here).
+  RunOptions batch;
+  batch.init = Init::kChordal;
+  batch.isotropic = false;  // g2o's χ², the objective the online estimate minimizes
+  batch.backend = options.final_backend;
+  const RunResult b = run(g2o_path, batch);
+  r.batch_chi2 = b.final_chi2;
+  r.batch_seconds = b.init_seconds + b.total_seconds;
+  return r;
 }
 
 }  // namespace wolfpack::examples::pose_graph
