@@ -35,6 +35,10 @@ V uniformVec(std::mt19937& rng, double lo, double hi) {
   return v;
 }
 
+/// The checks' products in dynamic size: they compile once, not once per group and size (the fixed
+/// sizes are the code under test, not its checks).
+Eigen::MatrixXd dyn(const Eigen::MatrixXd& m) { return m; }
+
 /// Points to test at: identity, near identity, and random elements (rotation angles below ~2.6).
 template <class G>
 std::vector<G> samplePoints(std::mt19937& rng) {
@@ -57,7 +61,7 @@ TEMPLATE_LIST_TEST_CASE("solver: LieManifold laws and Jacobians", "[solver][mani
 
   // E = P(identity) and the constant metric EᵀE that makes M = (EᵀE)⁻¹Pᵀ a left inverse everywhere.
   const Eigen::Matrix<double, kA, kT> E = cb::plusJacobian<G>(G::identity().coeffs().data());
-  const Eigen::Matrix<double, kT, kT> EtE = E.transpose() * E;
+  const Eigen::MatrixXd EtE = dyn(E).transpose() * dyn(E);
 
   for (const G& x : samplePoints<G>(rng)) {
     const double* xd = x.coeffs().data();
@@ -101,10 +105,11 @@ TEMPLATE_LIST_TEST_CASE("solver: LieManifold laws and Jacobians", "[solver][mani
     }, x.coeffs());
 
     // M·P = I (the law Ceres relies on), and the structure behind M: PᵀP = EᵀE at every x.
-    CHECK((M * P - Eigen::Matrix<double, kT, kT>::Identity()).norm() < 1e-14);
-    CHECK((P.transpose() * P - EtE).norm() < 1e-14);
+    const Eigen::MatrixXd Pd = dyn(P), Md = dyn(M);
+    CHECK((Md * Pd - Eigen::MatrixXd::Identity(kT, kT)).norm() < 1e-14);
+    CHECK((Pd.transpose() * Pd - EtE).norm() < 1e-14);
     // M is the pseudo-inverse: it vanishes on the normal space (P·M is the orthogonal projector).
-    const Eigen::Matrix<double, kA, kA> PM = P * M;
+    const Eigen::MatrixXd PM = Pd * Md;
     CHECK((PM - PM.transpose()).norm() < 1e-14);
     CHECK((PM * PM - PM).norm() < 1e-14);
   }
@@ -162,7 +167,7 @@ TEMPLATE_LIST_TEST_CASE("solver: tangent Jacobian to ambient, J_r_x · PlusJacob
     const double* xd = x.coeffs().data();
     const Eigen::Matrix<double, kRows, kT> J_r_tau = 3 * Eigen::Matrix<double, kRows, kT>::Random();
     const Eigen::Matrix<double, kRows, kA> J_r_x = cb::ambientJacobian<G>(xd, J_r_tau);
-    CHECK((J_r_x * cb::plusJacobian<G>(xd) - J_r_tau).norm() < 1e-13 * J_r_tau.norm());
+    CHECK((dyn(J_r_x) * dyn(cb::plusJacobian<G>(xd)) - dyn(J_r_tau)).norm() < 1e-13 * J_r_tau.norm());
 
     // The row-major writer (Ceres's jacobians[k] layout) holds the same matrix.
     Eigen::Matrix<double, kRows, kA, Eigen::RowMajor> buffer;
