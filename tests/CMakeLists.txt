@@ -22,16 +22,7 @@ include(${PROJECT_SOURCE_DIR}/cmake/WolfpackTesting.cmake)
 # <ceres/...> or <glog/logging.h> from defining CHECK again. CHECK is the only macro the two share.
 # The test helpers' non-template parts (Catch2's Eigen printer, the Jacobian report), compiled once;
 # support/eigen_string.hpp is in both precompiled headers, so every test prints Eigen values through it.
-# With the unit tests, also the motion and lie types most of them use (support/instances.hpp: declared
-# extern in both precompiled headers, instantiated once here); the Release tree's few example tests
-# would not win back the 40 s of CPU that instances.cpp costs.
-set(_support_sources support/test_support.cpp)
-set(_pch_instances "")
-if(WOLFPACK_UNIT_TESTS)
-  list(APPEND _support_sources support/instances.cpp)
-  set(_pch_instances "${CMAKE_CURRENT_SOURCE_DIR}/support/instances.hpp")
-endif()
-add_library(wolfpack_test_support STATIC ${_support_sources})
+add_library(wolfpack_test_support STATIC support/test_support.cpp)
 target_link_libraries(wolfpack_test_support PUBLIC wolfpack::wolfpack Catch2::Catch2)
 target_include_directories(wolfpack_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 wolfpack_test_flags(wolfpack_test_support)
@@ -39,8 +30,7 @@ wolfpack_test_flags(wolfpack_test_support)
 add_library(wolfpack_test_pch OBJECT pch_anchor.cpp)
 target_link_libraries(wolfpack_test_pch PRIVATE wolfpack::wolfpack Catch2::Catch2)
 target_precompile_headers(wolfpack_test_pch PRIVATE <Eigen/Core> <Eigen/Geometry> <catch2/catch.hpp>
-                                                   "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp"
-                                                   ${_pch_instances})
+                                                   "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp")
 wolfpack_test_flags(wolfpack_test_pch)
 if(TARGET wolfpack::ceres)
   # Linked like its users, so the definitions Ceres brings (GLOG_*) match and the .gch stays valid.
@@ -48,8 +38,7 @@ if(TARGET wolfpack::ceres)
   target_link_libraries(wolfpack_test_pch_ceres PRIVATE wolfpack::ceres Catch2::Catch2)
   target_precompile_headers(wolfpack_test_pch_ceres PRIVATE <Eigen/Core> <Eigen/Geometry> <ceres/ceres.h>
                                                             <catch2/catch.hpp>
-                                                            "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp"
-                                                            ${_pch_instances})
+                                                            "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp")
   wolfpack_test_flags(wolfpack_test_pch_ceres)
 endif()
 
