@@ -34,12 +34,21 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
-#include <source_location>
 #include <sstream>
 #include <string>
 #include <type_traits>
 
 namespace wolfpack::test {
+
+/// Where a check was called from, for its report. Not std::source_location: Debian 12's clang 14
+/// cannot compile libstdc++'s (it lacks __builtin_source_location); both compilers have these two.
+struct CallSite {
+  const char* file;
+  unsigned line;
+  static constexpr CallSite here(const char* file = __builtin_FILE(), unsigned line = __builtin_LINE()) {
+    return {file, line};
+  }
+};
 
 // ---------------------------------------------------------------------------------------------
 // How a value is perturbed and compared: the three kinds of manifold the checker knows.
@@ -196,8 +205,8 @@ JacobianComparison compareJacobians(const Eigen::MatrixBase<JA>& analytic, const
 }
 
 namespace detail {
-inline bool reportJacobianCheck(const JacobianComparison& c, const std::source_location& loc, const char* what) {
-  INFO(what << " called from " << loc.file_name() << ":" << loc.line() << "\n" << c.report);
+inline bool reportJacobianCheck(const JacobianComparison& c, const CallSite& loc, const char* what) {
+  INFO(what << " called from " << loc.file << ":" << loc.line << "\n" << c.report);
   CHECK(c.ok);
   return c.ok;
 }
@@ -206,7 +215,7 @@ inline bool reportJacobianCheck(const JacobianComparison& c, const std::source_l
 /// Catch2 check: J_analytic against numericJacobian(f, x). Returns whether it passed.
 template <class JA, class F, class X>
 bool checkJacobian(const Eigen::MatrixBase<JA>& J_analytic, F&& f, const X& x, JacobianCheckOptions opt = {},
-                   std::source_location loc = std::source_location::current()) {
+                   CallSite loc = CallSite::here()) {
   const auto J_numeric = numericJacobian(f, x, opt.step);
   return detail::reportJacobianCheck(compareJacobians(J_analytic, J_numeric, opt.tol), loc, "checkJacobian");
 }

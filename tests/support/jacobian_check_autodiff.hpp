@@ -48,7 +48,7 @@ auto autodiffJacobian(F&& f, const X& x) {
 /// Catch2 check: J_analytic against autodiffJacobian(f, x) (only opt.tol is used).
 template <class JA, class F, class X>
 bool checkJacobianAutodiff(const Eigen::MatrixBase<JA>& J_analytic, F&& f, const X& x, JacobianCheckOptions opt = {1e-9},
-                           std::source_location loc = std::source_location::current()) {
+                           CallSite loc = CallSite::here()) {
   const auto J_ad = autodiffJacobian(f, x);
   return detail::reportJacobianCheck(compareJacobians(J_analytic, J_ad, opt.tol, "autodiff"), loc,
                                      "checkJacobianAutodiff");
@@ -57,7 +57,7 @@ bool checkJacobianAutodiff(const Eigen::MatrixBase<JA>& J_analytic, F&& f, const
 /// Both checks: numeric (tolerance opt.tol, step opt.step) and autodiff (tolerance autodiff_tol).
 template <class JA, class F, class X>
 bool checkJacobianAll(const Eigen::MatrixBase<JA>& J_analytic, F&& f, const X& x, JacobianCheckOptions opt = {},
-                      double autodiff_tol = 1e-9, std::source_location loc = std::source_location::current()) {
+                      double autodiff_tol = 1e-9, CallSite loc = CallSite::here()) {
   const bool numeric_ok = detail::reportJacobianCheck(
       compareJacobians(J_analytic, numericJacobian(f, x, opt.step), opt.tol), loc, "checkJacobianAll (numeric)");
   const bool autodiff_ok = detail::reportJacobianCheck(
