@@ -7,6 +7,7 @@
 // (UseManualTime), the 40 IMU samples before it not counted. "iterations" counts Gauss–Newton steps per
 // solve. Both back-ends (this one and the Problem on Ceres) on the same EuRoC window: backends_bench.
 #include <wolfpack/solver/tiny/imu_fix_window.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -39,7 +40,7 @@ const Stream<S>& stream() {
     for (int j = 0; j < fixes; ++j) {
       const double t = (j + 1) * kSamplesPerFix * kDt;
       out.fixes.push_back((flight::position(t) + flight::rotation(t) * flight::kLever +
-                           0.1 * flight::V3(n(rng), n(rng), n(rng))).cast<S>());
+                           0.1 * wolfpack::io::drawVector<3>(n, rng)).cast<S>());
     }
     return out;
   }();

@@ -14,6 +14,7 @@
 #include <wolfpack/problem/tree_manager.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
 #include <wolfpack/solver/ceres/backend_params_json.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <cmath>
 #include <map>
@@ -91,7 +92,7 @@ RunResult run(const Truth& truth, const RunOptions& o) {
     (void)est.process<"wheels">(t, u);
     if (k % fix_every == 0) {
       const Eigen::Matrix2d R = Eigen::Rotation2Dd(x.z()).toRotationMatrix();
-      const Eigen::Vector2d z = x.head<2>() + R * truth.lever + o.fix_sigma * Eigen::Vector2d(n01(rng), n01(rng));
+      const Eigen::Vector2d z = x.head<2>() + R * truth.lever + o.fix_sigma * wolfpack::io::drawVector<2>(n01, rng);
       (void)est.process<"gnss">(t, GnssPlanarFix{.p = z, .covariance = Eigen::Matrix2d::Identity() * o.fix_sigma * o.fix_sigma});
     }
     if (est.keyframesMade() != made) {

@@ -8,6 +8,7 @@
 #include <wolfpack/tree/tree_dot.hpp>
 #include <wolfpack/problem/profiler.hpp>
 #include <wolfpack/tree/tree_io.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -60,7 +61,7 @@ FlightSimulator::FlightSimulator(double rate_hz, std::uint32_t seed, const motio
 }
 
 ImuSample FlightSimulator::next() {
-  auto white = [&] { return Eigen::Vector3d(normal_(rng_), normal_(rng_), normal_(rng_)); };
+  auto white = [&] { return wolfpack::io::drawVector<3>(normal_, rng_); };
   const TimeStamp t = TimeStamp::fromNanoseconds(++k_ * period_ns_);
   const double dt = dt_;
   const detail::Kinematics x = detail::flight(t.seconds());
@@ -132,7 +133,7 @@ void perturb(Inputs& in, const Perturbation& p) {
     const auto n = static_cast<std::size_t>(std::llround(p.outlier_fraction * static_cast<double>(in.fixes.size())));
     std::normal_distribution<double> g(0.0, 1.0);
     for (std::size_t k = 1; k <= n && k < idx.size(); ++k) {
-      const Eigen::Vector3d dir = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+      const Eigen::Vector3d dir = wolfpack::io::drawVector<3>(g, rng).normalized();
       in.fixes[idx[k]].p += p.outlier_distance * dir;
     }
     in.outliers = n;
@@ -377,7 +378,7 @@ std::vector<SoakMinute> soak(Estimator::Params params, const SoakOptions& opt,
     static_cast<void>(est.process<"imu">(s.t, s.u));
     if (k % fix_every == 0) {
       const io::EurocState& x = sim.truth();
-      const Eigen::Vector3d z = x.p + x.q * opt.lever + opt.fix_sigma * Eigen::Vector3d(n(rng), n(rng), n(rng));
+      const Eigen::Vector3d z = x.p + x.q * opt.lever + opt.fix_sigma * wolfpack::io::drawVector<3>(n, rng);
       static_cast<void>(est.process<"gnss">(s.t, GnssFix{z, Eigen::Matrix3d::Identity() * (opt.fix_sigma * opt.fix_sigma)}));
     }
     if (est.keyframesMade() != made) {

@@ -7,6 +7,7 @@
 #include <wolfpack/io/euroc.hpp>
 #include <wolfpack/io/g2o.hpp>
 #include <wolfpack/io/mrclam.hpp>
+#include <wolfpack/io/noise.hpp>
 #include <wolfpack/io/player.hpp>
 #include <wolfpack/io/victoria_park.hpp>
 #include <wolfpack/io/position_fixes.hpp>
@@ -16,6 +17,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <span>
 #include <string>
 #include <type_traits>
@@ -95,6 +97,20 @@ TEST_CASE("doc snippet: io/position_fixes.hpp", "[io][docs]") {
     CHECK(back[i].sigma == fixes[i].sigma);
   }
   std::filesystem::remove(path);
+}
+
+TEST_CASE("doc snippet: io/noise.hpp", "[io][docs]") {
+  // doc-snippet: include/wolfpack/io/noise.hpp
+  std::mt19937 rng(42);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const Eigen::Vector3d w = io::drawVector<3>(n, rng);   // w[2] drawn first, then w[1], w[0]
+  // doc-snippet-end
+  std::mt19937 again(42);
+  std::normal_distribution<double> m(0.0, 1.0);
+  const double first = m(again), second = m(again), third = m(again);
+  CHECK(w[2] == first);  // the same numbers on every compiler: the order is the code's
+  CHECK(w[1] == second);
+  CHECK(w[0] == third);
 }
 
 TEST_CASE("doc snippet: io/g2o.hpp", "[io][docs]") {

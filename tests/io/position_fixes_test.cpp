@@ -3,6 +3,7 @@
 #include "support/temp_files.hpp"
 
 #include <wolfpack/io/position_fixes.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -23,7 +24,7 @@ TEST_CASE("io: position fixes round-trip bit for bit", "[io][fixes]") {
   std::vector<io::PositionFix> fixes;
   for (int k = 0; k < 200; ++k)
     fixes.push_back({TimeStamp::fromNanoseconds(1'403'715'273'262'142'976 + k * 200'000'000LL + (k % 3)),
-                     Eigen::Vector3d(u(rng), u(rng), u(rng)), 0.05 + std::abs(u(rng)) * 1e-4});
+                     wolfpack::io::drawVector<3>(u, rng), 0.05 + std::abs(u(rng)) * 1e-4});
   const std::string path = writeTemp("wp_fixes.csv", "");
   io::writePositionFixes(path, fixes);
   const auto back = io::readPositionFixes(path);

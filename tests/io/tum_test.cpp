@@ -5,6 +5,7 @@
 #include "support/temp_files.hpp"
 
 #include <wolfpack/io/tum.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -71,8 +72,8 @@ TEST_CASE("io: TUM write then read gives back every bit", "[io][tum]") {
   std::int64_t ns = 1'536'097'405'946'920'633;  // Unix time, every nanosecond significant
   for (int k = 0; k < 200; ++k) {
     ns += 1 + static_cast<std::int64_t>(std::abs(u(rng)) * 1e8);
-    const Eigen::Vector3d p(u(rng) * 1e6, u(rng) * 1e-7, u(rng));  // large, tiny, ordinary
-    const lie::SO3d R = lie::SO3d::exp(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 3.0);
+    const Eigen::Vector3d p = wolfpack::io::drawVector<3>(u, rng).cwiseProduct(Eigen::Vector3d(1e6, 1e-7, 1));  // large, tiny, ordinary
+    const lie::SO3d R = lie::SO3d::exp(wolfpack::io::drawVector<3>(u, rng) * 3.0);
     poses.push_back({TimeStamp::fromNanoseconds(ns), lie::SE3d(p, R)});
   }
   const std::string path = std::filesystem::temp_directory_path().string() + "/wp_tum_roundtrip.txt";

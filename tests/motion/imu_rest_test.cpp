@@ -6,6 +6,7 @@
 
 #include <wolfpack/io/euroc.hpp>
 #include <wolfpack/motion/models/imu_rest.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -32,8 +33,8 @@ struct Stream {
     const double s = 0.005 * k;
     const double vib = std::sin(2 * M_PI * 83.0 * s + 0.4);
     Vec6 x;
-    x.head<3>() = kGravityS + Vec3(1.0, 0.5, 0.3) * vib + 0.02 * Vec3(n(rng), n(rng), n(rng));
-    x.tail<3>() = kBiasG + Vec3(0.1, 0.02, 0.03) * vib + 0.003 * Vec3(n(rng), n(rng), n(rng));
+    x.head<3>() = kGravityS + Vec3(1.0, 0.5, 0.3) * vib + 0.02 * wolfpack::io::drawVector<3>(n, rng);
+    x.tail<3>() = kBiasG + Vec3(0.1, 0.02, 0.03) * vib + 0.003 * wolfpack::io::drawVector<3>(n, rng);
     if (s >= move_at) x(5) += 0.2;
     return x;
   }

@@ -86,7 +86,10 @@ struct Fixture<motion::Odom2dTwist> {
   static motion::Odom2dTwist<T> model() {
     return motion::Odom2dTwist<T>(motion::TwistNoise<T>{T(0.02), T(0.02)});
   }
-  static Eigen::Vector2d data(Rng& rng) { return Eigen::Vector2d(uniform<Eigen::Vector2d>(rng, 0.1, 1.0)(0), uniform<Eigen::Vector2d>(rng, -1, 1)(0)); }
+  static Eigen::Vector2d data(Rng& rng) {  // the yaw rate drawn first (io/noise.hpp says why the order is spelled out)
+    const double w = uniform<Eigen::Vector2d>(rng, -1, 1)(0);
+    return Eigen::Vector2d(uniform<Eigen::Vector2d>(rng, 0.1, 1.0)(0), w);
+  }
   static Eigen::Matrix<double, 0, 1> calib() { return {}; }
   static Eigen::Vector2d standstill() { return Eigen::Vector2d::Zero(); }
 };

@@ -6,6 +6,7 @@
 #include <wolfpack/plugins/imu/imu.hpp>
 #include <wolfpack/problem/problem.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <Eigen/Core>
 
@@ -34,8 +35,8 @@ struct AtRest {
     std::normal_distribution<double> n(0.0, 1.0);
     const double sa = noise.acc_noise * std::sqrt(rate), sg = noise.gyro_noise * std::sqrt(rate);
     Vector6d u;
-    u.head<3>() = -noise.gravity + bias.head<3>() + sa * Eigen::Vector3d(n(rng), n(rng), n(rng));
-    u.tail<3>() = bias.tail<3>() + sg * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    u.head<3>() = -noise.gravity + bias.head<3>() + sa * wolfpack::io::drawVector<3>(n, rng);
+    u.tail<3>() = bias.tail<3>() + sg * wolfpack::io::drawVector<3>(n, rng);
     return u;
   }
   /// n samples drawn ahead (benchmarks and allocation counts keep the RNG out of the measured loop).

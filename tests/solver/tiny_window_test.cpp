@@ -3,6 +3,7 @@
 // marginalized prior, refused inputs, float against double.
 #include <wolfpack/solver/tiny/sqrt_chain.hpp>
 #include <wolfpack/solver/tiny/imu_fix_window.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -153,7 +154,7 @@ RunResult fly(unsigned seed, double seconds = 30.0) {
     REQUIRE(st == motion::Status::kOk);
     if (k % 40 == 0) {
       const double t = k * dt;
-      const V3 z = position(t) + rotation(t) * kLever + 0.1 * V3(N01(rng), N01(rng), N01(rng));
+      const V3 z = position(t) + rotation(t) * kLever + 0.1 * wolfpack::io::drawVector<3>(N01, rng);
       const FixResult res = w.addFix(t0 + Duration::fromSeconds(t), z.cast<S>(), S(0.1));
       if (t > 5.0) fix_sq += (z - rotation(t) * kLever - position(t)).squaredNorm();
       if (res != FixResult::kOk) {

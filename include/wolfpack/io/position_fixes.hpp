@@ -23,6 +23,7 @@
 #include <wolfpack/io/detail/text_lines.hpp>
 #include <wolfpack/io/error.hpp>
 #include <wolfpack/state/time_stamp.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -96,7 +97,7 @@ std::vector<PositionFix> synthesizeFixes(const std::vector<Truth>& truth, double
   for (const auto& x : truth) {
     if (next && x.t + early < *next) continue;
     const Eigen::Vector3d antenna = x.p + x.q * lever;
-    fixes.push_back({x.t, antenna + sigma * Eigen::Vector3d(n(rng), n(rng), n(rng)), sigma});
+    fixes.push_back({x.t, antenna + sigma * drawVector<3>(n, rng), sigma});
     next = next ? *next + period : x.t + period;
     // The first grid time after x.t + early, in one step (a loop of period steps took 1e8 of them at 1e9 Hz).
     if (*next <= x.t + early) *next += period * ((x.t + early - *next).ns() / period.ns() + 1);

@@ -97,8 +97,10 @@ TEMPLATE_TEST_CASE("absolute: pose factor Jacobians, numeric and autodiff", "[ab
   std::mt19937 rng(11);
   for (int k = 0; k < 10; ++k) {
     INFO("sample " << k);
-    const F f(uniformVec<typename P::Coeffs>(rng, -10, 10), O::exp(uniformVec<typename O::Tangent>(rng, -2, 2)),
-              randomSqrtInfo<F::kR>(rng));
+    // Drawn last argument first, the order GCC gave the three when they were the call's arguments.
+    const auto W = randomSqrtInfo<F::kR>(rng);
+    const O R_meas = O::exp(uniformVec<typename O::Tangent>(rng, -2, 2));
+    const F f(uniformVec<typename P::Coeffs>(rng, -10, 10), R_meas, W);
     // Far enough from the measurement that Jr⁻¹(θ) is not the identity, within |θ| < π.
     const P p = P(f.p_meas).plus(uniformVec<typename P::Tangent>(rng, -2, 2));
     const O R = f.R_meas.plus(uniformVec<typename O::Tangent>(rng, -1.2, 1.2));

@@ -11,6 +11,7 @@
 #include <wolfpack/solver/ceres/ambient.hpp>
 #include <wolfpack/solver/ceres/cost_function.hpp>
 #include <wolfpack/solver/ceres/manifold.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <ceres/gradient_checker.h>
 #include <ceres/problem.h>
@@ -42,9 +43,9 @@ struct Point {
 
 Point randomPoint(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1, 1);
-  return {Eigen::Vector3d(100 * u(rng), 100 * u(rng), 5 * u(rng)),
-          lie::SO3d::exp(Eigen::Vector3d(u(rng), u(rng), u(rng)) * 2.5),
-          Eigen::Vector3d(0.5 * u(rng), 0.5 * u(rng), 1.0 + 0.3 * u(rng))};
+  return {Eigen::Vector3d(100, 100, 5).cwiseProduct(wolfpack::io::drawVector<3>(u, rng)),
+          lie::SO3d::exp(wolfpack::io::drawVector<3>(u, rng) * 2.5),
+          Eigen::Vector3d(0, 0, 1) + Eigen::Vector3d(0.5, 0.5, 0.3).cwiseProduct(wolfpack::io::drawVector<3>(u, rng))};
 }
 
 /// A fix covariance that is not diagonal: horizontal 2 cm / 3 cm with correlation, vertical 5 cm.
@@ -231,7 +232,7 @@ TEST_CASE("gnss: Ceres solves with FixFactor — a position from 100 m off, a le
                                            Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX())));
       const Eigen::Vector3d p(10 * std::cos(0.1 * k), 5 * k * 0.1, 0.2 * std::sin(0.3 * k));
       poses.push_back({p, R, lever_true});
-      fixes.push_back(p + R.act(lever_true) + L * Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
+      fixes.push_back(p + R.act(lever_true) + L * wolfpack::io::drawVector<3>(noise, rng));
     }
     // Closed form: Σ Rₖᵀ Σ⁻¹ Rₖ l = Σ Rₖᵀ Σ⁻¹ (zₖ − pₖ).
     const Eigen::Matrix3d info = cov.inverse();

@@ -107,7 +107,7 @@ TEST_CASE("gnss: the ENU frame's axes, its origin and round trips", "[gnss][enu]
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int k = 0; k < 2000; ++k) {
-    const Eigen::Vector3d p(1e4 * u(rng), 1e4 * u(rng), 1.5e3 * u(rng));
+    const Eigen::Vector3d p = Eigen::Vector3d(1e4, 1e4, 1.5e3).cwiseProduct(wolfpack::io::drawVector<3>(u, rng));
     const Eigen::Vector3d back = enu.toEnu(enu.toGeodetic(p));
     CHECK((back - p).cwiseAbs().maxCoeff() <= 6 * ulp(6.4e6));
   }

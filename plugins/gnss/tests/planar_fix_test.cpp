@@ -3,6 +3,7 @@
 #include "support/jacobian_check_autodiff.hpp"
 
 #include <wolfpack/plugins/gnss/planar_fix.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -21,7 +22,7 @@ TEST_CASE("gnss: the planar fix is zero at the truth and the whitened offset off
   Eigen::Matrix2d cov;
   cov << 0.04, 0.01, 0.01, 0.09;
   for (int k = 0; k < 20; ++k) {
-    const lie::R2d p(Eigen::Vector2d(u(rng), u(rng))), l(Eigen::Vector2d(0.1 * u(rng), 0.1 * u(rng)));
+    const lie::R2d p(wolfpack::io::drawVector<2>(u, rng)), l(0.1 * wolfpack::io::drawVector<2>(u, rng));
     const lie::SO2d o(a(rng));
     const double c = std::cos(o.angle()), s = std::sin(o.angle());
     const Eigen::Vector2d antenna = p.coeffs() + Eigen::Vector2d(c * l.coeffs().x() - s * l.coeffs().y(), s * l.coeffs().x() + c * l.coeffs().y());
@@ -41,9 +42,9 @@ TEST_CASE("gnss: the planar fix's Jacobians, numeric and autodiff", "[gnss][plan
   Eigen::Matrix2d cov;
   cov << 0.04, 0.01, 0.01, 0.09;
   for (int k = 0; k < 10; ++k) {
-    const lie::R2d p(Eigen::Vector2d(u(rng), u(rng))), l(Eigen::Vector2d(0.2 * u(rng), 0.2 * u(rng)));
+    const lie::R2d p(wolfpack::io::drawVector<2>(u, rng)), l(0.2 * wolfpack::io::drawVector<2>(u, rng));
     const lie::SO2d o(a(rng));
-    const auto f = *PlanarFixFactor::fromCovariance(Eigen::Vector2d(u(rng), u(rng)), cov);
+    const auto f = *PlanarFixFactor::fromCovariance(wolfpack::io::drawVector<2>(u, rng), cov);
     Eigen::Vector2d r, J_o;
     Eigen::Matrix2d J_p, J_l;
     REQUIRE(f.evaluate(p, o, l, r, &J_p, &J_o, &J_l));

@@ -8,6 +8,7 @@
 #include <wolfpack/plugins/point_features/point_feature_factor.hpp>
 #include <wolfpack/solver/ceres/cost_function.hpp>
 #include <wolfpack/solver/ceres/manifold.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <ceres/gradient_checker.h>
 #include <ceres/manifold.h>
@@ -42,8 +43,8 @@ struct Scene {
 
 Scene randomScene(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-3.0, 3.0), a(-3.1, 3.1);
-  return {lie::R2d(Eigen::Vector2d(u(rng), u(rng))), lie::R2d(Eigen::Vector2d(u(rng), u(rng))), lie::SO2d(a(rng)),
-          lie::SO2d(a(rng)), Eigen::Vector2d(u(rng), u(rng))};
+  return {lie::R2d(wolfpack::io::drawVector<2>(u, rng)), lie::R2d(wolfpack::io::drawVector<2>(u, rng)), lie::SO2d(a(rng)),
+          lie::SO2d(a(rng)), wolfpack::io::drawVector<2>(u, rng)};
 }
 
 Eigen::Matrix2d someW() {
@@ -79,7 +80,8 @@ TEST_CASE("feature_tracker: PointFeature2d Jacobians, numeric and autodiff", "[p
   for (int k = 0; k < 10; ++k) {
     INFO("scene " << k);
     const Scene s = randomScene(rng);
-    const PointFeature2d f(s.zi() + Eigen::Vector2d(n(rng), n(rng)), s.zj() + Eigen::Vector2d(n(rng), n(rng)), someW());
+    const Eigen::Vector2d nj = wolfpack::io::drawVector<2>(n, rng), ni = wolfpack::io::drawVector<2>(n, rng);
+    const PointFeature2d f(s.zi() + ni, s.zj() + nj, someW());
     Eigen::Vector2d r;
     Eigen::Matrix2d J_pi, J_pj;
     Eigen::Vector2d J_oi, J_oj;

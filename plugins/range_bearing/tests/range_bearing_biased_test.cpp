@@ -6,6 +6,7 @@
 #include "support/jacobian_check_autodiff.hpp"
 
 #include <wolfpack/plugins/range_bearing/range_bearing_biased.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -49,9 +50,9 @@ TEST_CASE("range_bearing: the biased factor's Jacobians, numeric and autodiff", 
   for (int k = 0; k < 10; ++k) {
     INFO("scene " << k);
     const Scene s = test::range_bearing::randomScene(rng);
-    const Eigen::Vector2d z = test::range_bearing::measure(s) + Eigen::Vector2d(n(rng), n(rng));
+    const Eigen::Vector2d z = test::range_bearing::measure(s) + wolfpack::io::drawVector<2>(n, rng);
     const RangeBearingBiased2d f(z, someW());
-    const lie::R2d c(Eigen::Vector2d(n(rng), 5 * n(rng)));
+    const lie::R2d c(Eigen::Vector2d(1, 5).cwiseProduct(wolfpack::io::drawVector<2>(n, rng)));
     Eigen::Vector2d r;
     Eigen::Matrix2d J_p, J_ps, J_c, J_l;
     Eigen::Vector2d J_o, J_os;

@@ -6,6 +6,7 @@
 
 #include <wolfpack/plugins/range_bearing/point_landmark.hpp>
 #include <wolfpack/plugins/range_bearing/range_bearing_factor.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -181,7 +182,7 @@ TEST_CASE("range_bearing: every Jacobian, numeric and autodiff, at random scenes
     const Scene s = test::range_bearing::randomScene(rng);
     INFO("scene " << k);
     // Off the truth, so that the residual (and the range-error part of J) is not zero.
-    const Eigen::Vector2d z = test::range_bearing::measure(s) + Eigen::Vector2d(noise(rng), noise(rng));
+    const Eigen::Vector2d z = test::range_bearing::measure(s) + wolfpack::io::drawVector<2>(noise, rng);
     Eigen::Matrix2d W;
     W << 1.5 + noise(rng), 0.0, noise(rng), 4.0 + noise(rng);
     checkAllJacobians(RangeBearing2d(z, W), s);

@@ -3,6 +3,7 @@
 // rotation matrices and std::atan2).
 #pragma once
 
+#include <wolfpack/io/noise.hpp>
 #include <wolfpack/lie/rn.hpp>
 #include <wolfpack/lie/so2.hpp>
 
@@ -42,9 +43,10 @@ inline Eigen::Vector2d measure(const Scene& s) {
 /// A random frame and mounting, and a landmark at range [1, 6] m from the sensor in any direction.
 inline Scene randomScene(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), angle(-3.1, 3.1), range(1.0, 6.0);
-  Scene s{lie::R2d(Eigen::Vector2d(3 * u(rng), 3 * u(rng))), lie::SO2d(angle(rng)),
-          lie::R2d(Eigen::Vector2d(0.5 * u(rng), 0.5 * u(rng))), lie::SO2d(angle(rng)), lie::R2d()};
-  const Eigen::Vector2d l_s = range(rng) * Eigen::Vector2d(std::cos(angle(rng)), std::sin(angle(rng)));
+  Scene s{lie::R2d(3 * wolfpack::io::drawVector<2>(u, rng)), lie::SO2d(angle(rng)), lie::R2d(0.5 * wolfpack::io::drawVector<2>(u, rng)),
+          lie::SO2d(angle(rng)), lie::R2d()};
+  const double bearing = angle(rng), r = range(rng);
+  const Eigen::Vector2d l_s = r * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
   s.l = lie::R2d(Eigen::Vector2d(s.p.coeffs() + rot(s.o.angle()) * (s.ps.coeffs() + rot(s.os.angle()) * l_s)));
   return s;
 }

@@ -9,6 +9,7 @@
 #include <wolfpack/plugins/relative_pose/relative_pose_factor.hpp>
 #include <wolfpack/solver/ceres/cost_function.hpp>
 #include <wolfpack/solver/ceres/manifold.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <ceres/gradient_checker.h>
 #include <ceres/manifold.h>
@@ -61,9 +62,10 @@ TEST_CASE("loop_closure: RelativePose Ceres cost function passes GradientChecker
   Eigen::Matrix3d W;
   W << 2.0, 0.0, 0.0, 0.5, 3.0, 0.0, -0.3, 0.2, 10.0;
   for (int k = 0; k < 5; ++k) {
-    const lie::R2d p_i(Eigen::Vector2d(u(rng), u(rng))), p_j(Eigen::Vector2d(u(rng), u(rng)));
+    const lie::R2d p_i(wolfpack::io::drawVector<2>(u, rng)), p_j(wolfpack::io::drawVector<2>(u, rng));
     const lie::SO2d o_i(a(rng)), o_j(a(rng));
-    const Cost cost(RelativePose<Space2d>(Eigen::Vector2d(u(rng), u(rng)), lie::SO2d(a(rng)), W));
+    const lie::SO2d R_z(a(rng));  // drawn before z_p, as the argument order once had it
+    const Cost cost(RelativePose<Space2d>(wolfpack::io::drawVector<2>(u, rng), R_z, W));
     REQUIRE(cost.num_residuals() == 3);
     REQUIRE(cost.parameter_block_sizes() == std::vector<int>{2, 2, 2, 2});
     auto pi = storage(p_i), oi = storage(o_i), pj = storage(p_j), oj = storage(o_j);
@@ -79,11 +81,11 @@ TEST_CASE("loop_closure: ChordalRelativePose 3D Ceres cost function passes Gradi
   std::mt19937 rng(18);
   std::uniform_real_distribution<double> u(-3.0, 3.0), a(-1.0, 1.0);
   for (int k = 0; k < 5; ++k) {
-    const lie::R3d p_i(Eigen::Vector3d(u(rng), u(rng), u(rng))), p_j(Eigen::Vector3d(u(rng), u(rng), u(rng)));
-    const lie::SO3d o_i = lie::SO3d::exp(Eigen::Vector3d(a(rng), a(rng), a(rng)));
-    const lie::SO3d o_j = lie::SO3d::exp(Eigen::Vector3d(a(rng), a(rng), a(rng)));
-    const Cost cost(ChordalRelativePose<Space3d>(Eigen::Vector3d(u(rng), u(rng), u(rng)),
-                                                 lie::SO3d::exp(Eigen::Vector3d(a(rng), a(rng), a(rng))), 2.0, 5.0));
+    const lie::R3d p_i(wolfpack::io::drawVector<3>(u, rng)), p_j(wolfpack::io::drawVector<3>(u, rng));
+    const lie::SO3d o_i = lie::SO3d::exp(wolfpack::io::drawVector<3>(a, rng));
+    const lie::SO3d o_j = lie::SO3d::exp(wolfpack::io::drawVector<3>(a, rng));
+    const lie::SO3d R_z = lie::SO3d::exp(wolfpack::io::drawVector<3>(a, rng));  // drawn before z_p, as the argument order once had it
+    const Cost cost(ChordalRelativePose<Space3d>(wolfpack::io::drawVector<3>(u, rng), R_z, 2.0, 5.0));
     REQUIRE(cost.num_residuals() == 12);
     REQUIRE(cost.parameter_block_sizes() == std::vector<int>{3, 4, 3, 4});
     auto pi = storage(p_i), pj = storage(p_j);

@@ -8,6 +8,7 @@
 #include <wolfpack/lie/so3.hpp>
 #include <wolfpack/plugins/relative_pose/chordal_relative_pose.hpp>
 #include <wolfpack/plugins/relative_pose/relative_pose_factor.hpp>
+#include <wolfpack/io/noise.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -30,13 +31,13 @@ struct Poses {
 
 Poses<Space2d> random2d(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-3.0, 3.0), a(-3.1, 3.1);
-  return {lie::R2d(Eigen::Vector2d(u(rng), u(rng))), lie::R2d(Eigen::Vector2d(u(rng), u(rng))), lie::SO2d(a(rng)),
+  return {lie::R2d(wolfpack::io::drawVector<2>(u, rng)), lie::R2d(wolfpack::io::drawVector<2>(u, rng)), lie::SO2d(a(rng)),
           lie::SO2d(a(rng))};
 }
 Poses<Space3d> random3d(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-3.0, 3.0), a(-1.0, 1.0);
-  return {lie::R3d(Eigen::Vector3d(u(rng), u(rng), u(rng))), lie::R3d(Eigen::Vector3d(u(rng), u(rng), u(rng))),
-          lie::SO3d::exp(Eigen::Vector3d(a(rng), a(rng), a(rng))), lie::SO3d::exp(Eigen::Vector3d(a(rng), a(rng), a(rng)))};
+  return {lie::R3d(wolfpack::io::drawVector<3>(u, rng)), lie::R3d(wolfpack::io::drawVector<3>(u, rng)),
+          lie::SO3d::exp(wolfpack::io::drawVector<3>(a, rng)), lie::SO3d::exp(wolfpack::io::drawVector<3>(a, rng))};
 }
 
 // The reference measurement: frame j in frame i with explicit rotation matrices.
@@ -143,14 +144,16 @@ TEST_CASE("loop_closure: RelativePose Jacobians, numeric and autodiff, 2D and 3D
   for (int k = 0; k < 10; ++k) {
     INFO("scene " << k);
     const Poses<Space2d> s2 = random2d(rng);
-    checkAllJacobians(RelativePose<Space2d>(zp2d(s2) + Eigen::Vector2d(n(rng), n(rng)), lie::SO2d(n(rng)), someW2d()), s2);
+    const lie::SO2d dth(n(rng));  // drawn before dp2, as the argument order once had it
+    const Eigen::Vector2d dp2 = wolfpack::io::drawVector<2>(n, rng);
+    checkAllJacobians(RelativePose<Space2d>(zp2d(s2) + dp2, dth, someW2d()), s2);
     const Poses<Space3d> s3 = random3d(rng);
     Eigen::Matrix<double, 6, 6> W = Eigen::Matrix<double, 6, 6>::Identity();
     W.diagonal() << 2, 3, 4, 10, 20, 30;
     W(4, 1) = 0.5;
-    checkAllJacobians(RelativePose<Space3d>(Eigen::Vector3d(n(rng), n(rng), n(rng)),
-                                            lie::SO3d::exp(Eigen::Vector3d(n(rng), n(rng), n(rng))), W),
-                      s3);
+    const lie::SO3d dR = lie::SO3d::exp(wolfpack::io::drawVector<3>(n, rng));
+    const Eigen::Vector3d dp3 = wolfpack::io::drawVector<3>(n, rng);
+    checkAllJacobians(RelativePose<Space3d>(dp3, dR, W), s3);
   }
 }
 
@@ -170,7 +173,7 @@ TEST_CASE("loop_closure: ChordalRelativePose is zero at the truth and SE-Sync's 
     const lie::SO2d Rz(s.o_j.angle() - s.o_i.angle());
     const ChordalRelativePose<Space2d> f(zp2d(s), Rz, std::sqrt(40.0), std::sqrt(900.0));
     CHECK(f.residual(s.p_i, s.o_i, s.p_j, s.o_j).norm() < 1e-12);
-    const Eigen::Vector2d zp_off = zp2d(s) + Eigen::Vector2d(n(rng), n(rng));
+    const Eigen::Vector2d zp_off = zp2d(s) + wolfpack::io::drawVector<2>(n, rng);
     const lie::SO2d Rz_off(Rz.angle() + n(rng));
     const ChordalRelativePose<Space2d> g(zp_off, Rz_off, std::sqrt(40.0), std::sqrt(900.0));
     const double cost = g.residual(s.p_i, s.o_i, s.p_j, s.o_j).squaredNorm();
@@ -182,8 +185,8 @@ TEST_CASE("loop_closure: ChordalRelativePose is zero at the truth and SE-Sync's 
     const Eigen::Vector3d zp = Ri.transpose() * (s3.p_j.coeffs() - s3.p_i.coeffs());
     const lie::SO3d Rz3(Eigen::Matrix3d(Ri.transpose() * Rj));
     CHECK(ChordalRelativePose<Space3d>(zp, Rz3, 3.0, 20.0).residual(s3.p_i, s3.o_i, s3.p_j, s3.o_j).norm() < 1e-12);
-    const Eigen::Vector3d zp3_off = zp + Eigen::Vector3d(n(rng), n(rng), n(rng));
-    const lie::SO3d Rz3_off = Rz3.compose(lie::SO3d::exp(Eigen::Vector3d(n(rng), n(rng), n(rng))));
+    const Eigen::Vector3d zp3_off = zp + wolfpack::io::drawVector<3>(n, rng);
+    const lie::SO3d Rz3_off = Rz3.compose(lie::SO3d::exp(wolfpack::io::drawVector<3>(n, rng)));
     const double cost3 =
         ChordalRelativePose<Space3d>(zp3_off, Rz3_off, 3.0, 20.0).residual(s3.p_i, s3.o_i, s3.p_j, s3.o_j).squaredNorm();
     CHECK(cost3 > 1e-3);
@@ -197,10 +200,12 @@ TEST_CASE("loop_closure: ChordalRelativePose Jacobians, numeric and autodiff, 2D
   for (int k = 0; k < 10; ++k) {
     INFO("scene " << k);
     const Poses<Space2d> s2 = random2d(rng);
-    checkAllJacobians(ChordalRelativePose<Space2d>(zp2d(s2) + Eigen::Vector2d(n(rng), n(rng)), lie::SO2d(n(rng)), 2.0, 7.0), s2);
+    const lie::SO2d dth(n(rng));  // drawn before dp2, as the argument order once had it
+    const Eigen::Vector2d dp2 = wolfpack::io::drawVector<2>(n, rng);
+    checkAllJacobians(ChordalRelativePose<Space2d>(zp2d(s2) + dp2, dth, 2.0, 7.0), s2);
     const Poses<Space3d> s3 = random3d(rng);
-    checkAllJacobians(ChordalRelativePose<Space3d>(Eigen::Vector3d(n(rng), n(rng), n(rng)),
-                                                   lie::SO3d::exp(Eigen::Vector3d(n(rng), n(rng), n(rng))), 3.0, 5.0),
-                      s3);
+    const lie::SO3d dR = lie::SO3d::exp(wolfpack::io::drawVector<3>(n, rng));
+    const Eigen::Vector3d dp3 = wolfpack::io::drawVector<3>(n, rng);
+    checkAllJacobians(ChordalRelativePose<Space3d>(dp3, dR, 3.0, 5.0), s3);
   }
 }
