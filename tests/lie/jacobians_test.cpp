@@ -22,8 +22,9 @@ TEMPLATE_LIST_TEST_CASE("lie: exp, log, rjac, rjacInv, ljac, ljacInv Jacobians",
   using G = TestType;
   using Tangent = typename G::Tangent;
   using Jacobian = typename G::Jacobian;
-  for (const auto& [name, t] : tangentSamples<G>()) {
-    INFO("sample: " << name << ", tau = " << t.transpose());
+  for (const auto& sample : tangentSamples<G>()) {
+    const Tangent& t = sample.value;  // not a structured binding: clang 14 cannot capture one in a lambda
+    INFO("sample: " << sample.name << ", tau = " << t.transpose());
     const Tangent zero = Tangent::Zero();
 
     Jacobian J_X_t;

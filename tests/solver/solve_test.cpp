@@ -92,7 +92,7 @@ TEST_CASE("solver: IMU factor solve, x_j and b_j converge to x_i ⊞ Δ̄ and b_
     // doc-snippet: include/wolfpack/solver/ceres/motion_factor_cost.hpp
     using Cost = ceres_backend::MotionCostFunction<motion::Imu<double>>;
     motion::MotionFactor<motion::Imu<double>> f(pre.model(), pre.result());
-    problem.AddResidualBlock(new Cost(ceres_backend::MotionFactorCost(f)), nullptr,
+    problem.AddResidualBlock(new Cost(ceres_backend::MotionFactorCost<motion::Imu<double>>(f)), nullptr,
                              p_i, v_i, q_i, p_j, v_j, q_j, b_i, b_j);
     problem.SetManifold(q_i, new ceres_backend::LieManifold<lie::SO3d>);   // and q_j
     // doc-snippet-end
@@ -196,7 +196,7 @@ TEST_CASE("solver: DiffDrive ring, calibration recovered with the poses fixed to
       const motion::MotionFactor<Model> factor(pre.model(), pre.result());
       REQUIRE(factor.valid());
       const int j = (k + 1) % kPoses;
-      problem.AddResidualBlock(new cb::MotionCostFunction<Model>(cb::MotionFactorCost(factor)), nullptr,
+      problem.AddResidualBlock(new cb::MotionCostFunction<Model>(cb::MotionFactorCost<Model>(factor)), nullptr,
                                p[k].data(), o[k].data(), p[j].data(), o[j].data(), c.data());
     }
     for (int k = 0; k < kPoses; ++k) {
@@ -247,7 +247,7 @@ TEST_CASE("solver: DiffDrive calibration is observable only with two wheel-speed
     for (int k = 0; k < kPoses; ++k) {
       const Pre pre = integrateSegment(k, mixed, c_true, c_bar);
       const motion::MotionFactor<motion::DiffDrive<double>> factor(pre.model(), pre.result());
-      const cb::MotionCostFunction<motion::DiffDrive<double>> cost{cb::MotionFactorCost(factor)};
+      const cb::MotionCostFunction<motion::DiffDrive<double>> cost{cb::MotionFactorCost<motion::DiffDrive<double>>(factor)};
       const motion::Pose2<double> y = pre.state(x);
       std::array<double, 2> pi{}, oi{}, pj{}, oj{};
       std::array<double*, 2> bi{pi.data(), oi.data()}, bj{pj.data(), oj.data()};

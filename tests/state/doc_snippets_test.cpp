@@ -91,7 +91,7 @@ TEST_CASE("doc snippet: state/state_composite.hpp", "[state][docs]") {
   RecordingSolver solver;
   const Eigen::Vector3d p(1, 2, 3), v(0.1, 0.2, 0.3), dtheta(0, 0, 0.2);
   const Eigen::Quaterniond q(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY()));
-  const StateComposite<Space3d, key::P, key::O, key::V> y(lie::R3d(Eigen::Vector3d::Zero()), lie::SO3d(q), lie::R3d(v));
+  const StateComposite<Space3d, key::P, key::O, key::V> y{lie::R3d(Eigen::Vector3d::Zero()), lie::SO3d(q), lie::R3d(v)};
   // doc-snippet: include/wolfpack/state/state_composite.hpp
   using Frame = StateComposite<Space3d, key::P, key::O, key::V>;    // tangent: [δp(3) δθ(3) δv(3)]
   Frame x{lie::R3d(p), lie::SO3d(q), lie::R3d(v)};

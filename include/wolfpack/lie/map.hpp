@@ -42,14 +42,17 @@ class Map : public detail::Traits<std::remove_const_t<G>>::template Base<Map<G>>
   explicit Map(Pointer data) : coeffs_(data) {}
   Map(const Map&) = default;  // a second view of the same storage
 
+  // The `if constexpr` below repeats the requires-clause because clang 14 instantiates a constrained
+  // member's body in an explicit instantiation of Map<const G> (tests/lie/instantiation_test.cpp).
+
   /// Writes `g` into the storage.
   Map& operator=(const Plain& g) requires(!kConst) {
-    coeffs_ = g.coeffs();
+    if constexpr (!kConst) coeffs_ = g.coeffs();
     return *this;
   }
   /// Copies the values (not the pointer), as Eigen::Map does.
   Map& operator=(const Map& other) requires(!kConst) {
-    coeffs_ = other.coeffs();
+    if constexpr (!kConst) coeffs_ = other.coeffs();
     return *this;
   }
 
@@ -58,7 +61,7 @@ class Map : public detail::Traits<std::remove_const_t<G>>::template Base<Map<G>>
 
   const Storage& coeffs() const { return coeffs_; }
   const Scalar* data() const { return coeffs_.data(); }
-  Scalar* data() requires(!kConst) { return coeffs_.data(); }
+  Pointer data() { return coeffs_.data(); }  // const Scalar* for a Map<const G>
 
  private:
   Storage coeffs_;

@@ -176,7 +176,6 @@ struct IndexOfImpl;  // an error here means the second argument of IndexOf<T, Li
 
 template <class T, class... Ts>
 struct IndexOfImpl<T, TypeList<Ts...>> {
-  static_assert((std::is_same_v<T, Ts> || ...), "wolfpack::meta::IndexOf<T, List>: T is not in List");
   static constexpr std::size_t find() {
     constexpr bool kMatch[] = {std::is_same_v<T, Ts>..., false};  // trailing false: never empty
     std::size_t i = 0;
@@ -184,6 +183,8 @@ struct IndexOfImpl<T, TypeList<Ts...>> {
     return i;
   }
   static constexpr std::size_t value = find();
+  // Not a fold over Ts: clang stops at 256 nested operands (-fbracket-depth), and lists are longer.
+  static_assert(value < sizeof...(Ts), "wolfpack::meta::IndexOf<T, List>: T is not in List");
 };
 }  // namespace detail
 

@@ -129,7 +129,9 @@ template <class Proc, class D>
     D::RowsAtCompileTime;
   }
 inline constexpr bool kDatumSizeMatches<Proc, D> =
-    D::RowsAtCompileTime == Proc::Data::RowsAtCompileTime && D::ColsAtCompileTime == Proc::Data::ColsAtCompileTime;
+    // As ints: Eigen's sizes are enumerators of a different enum per expression type (C++20 deprecates comparing those).
+    int(D::RowsAtCompileTime) == int(Proc::Data::RowsAtCompileTime) &&
+    int(D::ColsAtCompileTime) == int(Proc::Data::ColsAtCompileTime);
 
 // The index of the element of List whose kName is `name`, or Size<List> when none is.
 template <class List>
@@ -260,7 +262,7 @@ class Problem {
         processors_(makeProcessors(std::make_index_sequence<kNumProcessors>{})),
         manager_(params.manager),
         backend_(params.backend) {
-    static_assert(hooksChecked(std::make_index_sequence<kNumProcessors>{}));  // processor.hpp
+    checkHooks(std::make_index_sequence<kNumProcessors>{});  // processor.hpp
     tree_.pruneEmptyParents(params.prune_empty_parents);
     applySensorParams(std::make_index_sequence<kNumSensors>{});
     addInitialMap();
@@ -469,9 +471,11 @@ class Problem {
   }
 
   // Every processor's hooks match their signatures (a near miss is a compile error, not silence).
+  // Instantiated by sizeof, not read as ::value in a static_assert: clang then adds a second error
+  // after the hook's own message.
   template <std::size_t... P>
-  static constexpr bool hooksChecked(std::index_sequence<P...>) {
-    return (detail::CheckHooks<meta::At<P, Processors>, Context<P>>::value && ... && true);
+  static constexpr void checkHooks(std::index_sequence<P...>) {
+    ((void)sizeof(detail::CheckHooks<meta::At<P, Processors>, Context<P>>), ...);
   }
 
   template <std::size_t P>

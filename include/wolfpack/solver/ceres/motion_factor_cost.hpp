@@ -7,7 +7,7 @@
 // Minimal use:
 //   using Cost = ceres_backend::MotionCostFunction<motion::Imu<double>>;
 //   motion::MotionFactor<motion::Imu<double>> f(pre.model(), pre.result());
-//   problem.AddResidualBlock(new Cost(ceres_backend::MotionFactorCost(f)), nullptr,
+//   problem.AddResidualBlock(new Cost(ceres_backend::MotionFactorCost<motion::Imu<double>>(f)), nullptr,
 //                            p_i, v_i, q_i, p_j, v_j, q_j, b_i, b_j);
 //   problem.SetManifold(q_i, new ceres_backend::LieManifold<lie::SO3d>);   // and q_j
 //
