@@ -90,7 +90,10 @@ class MotionFactor {
     const S T = motion_.duration();
     const Delta expected = model_.between(x_i, x_j, T, !kFused && J_r_xi ? &J_e_xi : nullptr,
                                           !kFused && J_r_xj ? &J_e_xj : nullptr);
-    const Eigen::Matrix<S, kDeltaDim, 1> tau = motion_.J_delta_calib * (c_i - motion_.calib);
+    // A model without calibration (kCalibDim 0) skips every product with J_Δ_c: on a 0-column matrix
+    // Eigen offsets and dereferences a null data pointer, undefined behaviour (clang's UBSan traps).
+    Eigen::Matrix<S, kDeltaDim, 1> tau = Eigen::Matrix<S, kDeltaDim, 1>::Zero();
+    if constexpr (kCalibDim > 0) tau = motion_.J_delta_calib * (c_i - motion_.calib);
     const Eigen::Matrix<S, kDeltaDim, 1> err = motion_.delta.plus(tau).minus(expected);
 
     // The decoupled ⊕/⊖ Jacobians are diag(±I, J_rot) (pose_types.hpp): only their rotation blocks
@@ -120,7 +123,7 @@ class MotionFactor {
         if constexpr (kDrift) J_r_xj->template bottomRows<kCalibDim>().setZero();
       }
     }
-    if (J_r_ci) {
+    if (kCalibDim > 0 && J_r_ci) {
       // W·J_err_corrected·J_corrected_tau·J_Δ_c with J_err_corrected·J_corrected_tau = diag(I, H),
       // H = Jr⁻¹(err_θ)·Jr(τ_θ):  = W J_Δ_c (precomputed) + (0; W_rr (H − I) J_Δ_c,θ).
       typename Rot::Jacobian H_I = Rot::rjacInv(err.template tail<kRot>()) * Rot::rjac(tau.template tail<kRot>());

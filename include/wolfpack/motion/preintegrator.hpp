@@ -72,7 +72,8 @@ struct PreintegratedMotion {
 
   /// Δ(c) = Δ̄ ⊕ J_Δ_c (c − c̄).
   typename Model::Delta corrected(const typename Model::Calib& c) const {
-    return delta.plus(J_delta_calib * (c - calib));
+    if constexpr (Model::kCalibDim == 0) return delta;  // no 0-inner-size product (motion_factor.hpp says why)
+    else return delta.plus(J_delta_calib * (c - calib));
   }
 
   /// The same motion for the same model on another scalar (e.g. ceres::Jet, for autodiff checks).
