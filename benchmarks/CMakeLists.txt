@@ -6,11 +6,9 @@ function(wolfpack_add_benchmark name)
   target_compile_options(${name} PRIVATE -O3)
   wolfpack_warnings(${name})
 endfunction()
-foreach(bench lie motion)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${bench}_bench.cpp)
-    wolfpack_add_benchmark(${bench}_bench ${bench}_bench.cpp)
-  endif()
-endforeach()
+wolfpack_add_benchmark(lie_bench lie_bench.cpp)
+# Three TUs (motion_bench.hpp says why), registered in this order.
+wolfpack_add_benchmark(motion_bench motion_bench_imu.cpp motion_bench_odom.cpp motion_bench_factor.cpp)
 # The whole Problem: IMU + absolute pose on the Ceres back-end; it shares tests/problem/imu_pose.hpp's
 # simulation and tests/support's counting allocator with the tests.
 if(TARGET wolfpack::ceres AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/problem_bench.cpp)
