@@ -1,4 +1,4 @@
-# wolfpack_add_test(<name> SOURCES <files...> [LIBS <targets...>])
+# wolfpack_add_test(<name> SOURCES <files...> [LIBS <targets...>] [COST <seconds>])
 # One Catch2 executable per area; every TEST_CASE becomes its own ctest entry.
 # Tests that need ../shared/data read WOLFPACK_DATA_DIR and return 4 (skip) when it is missing.
 # Precompiled header (tests/CMakeLists.txt): a test that links wolfpack::ceres, directly, through a
@@ -61,8 +61,11 @@ endfunction()
 # of its own within its executable. 1: every file alone.
 set(WOLFPACK_TEST_UNITY_BATCH "4" CACHE STRING "Test files compiled together as one unity TU (1: each alone)")
 
+# COST <seconds>: what its tests take, so that ctest -j starts them first. A fresh tree has no
+# CTestCostData.txt and starts tests in their order: the Release tree's 39 s victoria_park run came
+# last and ran alone for its last half minute.
 function(wolfpack_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   if(WOLFPACK_TEST_UNITY_BATCH GREATER 1)
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH
@@ -78,5 +81,9 @@ function(wolfpack_add_test name)
     target_precompile_headers(${name} REUSE_FROM wolfpack_test_pch)
   endif()
   wolfpack_test_flags(${name})
-  catch_discover_tests(${name} PROPERTIES SKIP_RETURN_CODE 4 ENVIRONMENT "WOLFPACK_DATA_DIR=${WOLFPACK_DATA_DIR}")
+  set(_props SKIP_RETURN_CODE 4 ENVIRONMENT "WOLFPACK_DATA_DIR=${WOLFPACK_DATA_DIR}")
+  if(ARG_COST)
+    list(APPEND _props COST ${ARG_COST})
+  endif()
+  catch_discover_tests(${name} PROPERTIES ${_props})
 endfunction()

@@ -77,7 +77,7 @@ endif()
 # and the tests compile only its declarations), <name>.cpp the program, <name>_test.cpp its tests
 # (example_<name>_tests). The program and the tests read ../shared/data through WOLFPACK_DATA_DIR.
 function(wolfpack_add_application name)
-  cmake_parse_arguments(ARG "" "ESTIMATOR" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "ESTIMATOR;TEST_COST" "LIBS" ${ARGN})
   add_library(${ARG_ESTIMATOR} STATIC ${name}/${ARG_ESTIMATOR}.cpp)
   target_link_libraries(${ARG_ESTIMATOR} PUBLIC ${ARG_LIBS})
   target_compile_definitions(${ARG_ESTIMATOR} PRIVATE WOLFPACK_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -88,7 +88,8 @@ function(wolfpack_add_application name)
   wolfpack_warnings(${name})
   if(WOLFPACK_BUILD_TESTS)
     find_package(Catch2 2.13 REQUIRED)
-    wolfpack_add_test(example_${name}_tests SOURCES ${name}/${name}_test.cpp LIBS ${ARG_ESTIMATOR} wolfpack::ceres)
+    wolfpack_add_test(example_${name}_tests SOURCES ${name}/${name}_test.cpp LIBS ${ARG_ESTIMATOR} wolfpack::ceres
+                      COST ${ARG_TEST_COST})
   endif()
 endfunction()
 
@@ -105,7 +106,7 @@ if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
   wolfpack_add_application(diff_drive ESTIMATOR diff_drive_estimator
                            LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_odometry wolfpack::plugin_gnss)
   # Victoria Park end to end online.
-  wolfpack_add_application(victoria_park ESTIMATOR victoria_park_estimator
+  wolfpack_add_application(victoria_park ESTIMATOR victoria_park_estimator TEST_COST 40
                            LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_odometry wolfpack::plugin_range_bearing)
   if(WOLFPACK_BUILD_TESTS)
     add_test(NAME "examples: pose_graph solves the five benchmark sets" COMMAND pose_graph)
