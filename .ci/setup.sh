@@ -9,7 +9,8 @@
 #   apt-get update && apt-get install -y cmake ninja-build g++ time libeigen3-dev libceres-dev libsuitesparse-dev \
 #     catch2 nlohmann-json3-dev libbenchmark-dev gcc-arm-none-eabi libnewlib-arm-none-eabi \
 #     libstdc++-arm-none-eabi-newlib qemu-system-arm
-# and is skipped when every package is already installed (so the command also works offline then).
+# (and for (b) clang libclang-rt-14-dev), and is skipped when every package is already installed (so
+# the command also works offline then).
 #
 # Environment (all optional): WOLFPACK_BUILD_DIR (default: build), WOLFPACK_JOBS (default: nproc),
 # WOLFPACK_TIMINGS (a file that gets one "<step> <seconds>" line per step; .ci/run reads it),
@@ -22,6 +23,7 @@ MAIN_EXAMPLE=imu_gnss  # the README's main example (examples/<name>.cpp or examp
 
 PACKAGES=(cmake ninja-build g++ time libeigen3-dev libceres-dev libsuitesparse-dev catch2 nlohmann-json3-dev libbenchmark-dev
   gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm)
+TEST_PACKAGES=(clang libclang-rt-14-dev)  # (b) only: the sanitize tree's compiler and its sanitizer runtimes
 
 usage() { echo "usage: bash .ci/setup.sh example|test" >&2; exit 2; }
 [ $# -eq 1 ] || usage
@@ -47,11 +49,13 @@ timed() {
 
 install_packages() {
   local missing=() p sudo=()
-  for p in "${PACKAGES[@]}"; do
+  local wanted=("${PACKAGES[@]}")
+  if [ "$mode" = test ]; then wanted+=("${TEST_PACKAGES[@]}"); fi
+  for p in "${wanted[@]}"; do
     [ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" = "install ok installed" ] || missing+=("$p")
   done
   if [ ${#missing[@]} -eq 0 ]; then
-    echo "all ${#PACKAGES[@]} Debian packages are installed"
+    echo "all ${#wanted[@]} Debian packages are installed"
     return
   fi
   if [ "$(id -u)" -ne 0 ]; then
@@ -87,13 +91,16 @@ else
   # and file:line come from ASan's handle_sigill). -Og: the compile is the cost
   # (tests/problem/imu_bias_test.cpp under both sanitizers: 179 s CPU at -O1, 136 s at -Og, 129 s at
   # -O0, whose runs are much slower). -g1: line tables only, so reports still name file:line, at
-  # 0.57x the compile time of -g.
+  # 0.57x the compile time of -g. clang 14 builds it (GCC 12 the Release tree, so both compilers
+  # build the library): side by side, 9.5 % less CPU than GCC's over the same 23 unity TUs and half
+  # the peak memory (README.md "Sanitizers").
   tu_times=${WOLFPACK_TU_TIMES_DIR:+$WOLFPACK_TU_TIMES_DIR/release.txt}
   timed test.configure cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DWOLFPACK_BUILD_TESTS=ON \
     -DWOLFPACK_UNIT_TESTS=OFF -DWOLFPACK_BUILD_EXAMPLES=ON -DWOLFPACK_BUILD_BENCHMARKS=ON \
     -DWOLFPACK_FIRMWARE_CHECKS=ON "-DWOLFPACK_TU_TIMES=${tu_times}"
   tu_times=${WOLFPACK_TU_TIMES_DIR:+$WOLFPACK_TU_TIMES_DIR/sanitize.txt}
-  timed unit.configure cmake -S . -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-Og -g1" \
+  timed unit.configure cmake -S . -B "$build-sanitize" -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-Og -g1" \
     -DWOLFPACK_SANITIZE=address,undefined -DWOLFPACK_UBSAN_TRAP=ON -DWOLFPACK_BUILD_TESTS=ON -DWOLFPACK_UNIT_TESTS=ON \
     -DWOLFPACK_BUILD_EXAMPLES=OFF -DWOLFPACK_BUILD_BENCHMARKS=OFF -DWOLFPACK_FIRMWARE_CHECKS=OFF \
     -DWOLFPACK_CHECK_HEADERS=OFF "-DWOLFPACK_TU_TIMES=${tu_times}"
