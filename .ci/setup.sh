@@ -88,19 +88,19 @@ else
   # package, the firmware. $build-sanitize: the unit tests (tests/<layer>/, plugins/*/tests/) under
   # AddressSanitizer + UndefinedBehaviorSanitizer, asserts on, every Jacobian against numeric and
   # autodiff. UBSan traps (WOLFPACK_UBSAN_TRAP, CMakeLists.txt: 13 % less compile; a trap's stack
-  # and file:line come from ASan's handle_sigill). -Og: the compile is the cost
-  # (tests/problem/imu_bias_test.cpp under both sanitizers: 179 s CPU at -O1, 136 s at -Og, 129 s at
-  # -O0, whose runs are much slower). -g1: line tables only, so reports still name file:line, at
-  # 0.57x the compile time of -g. clang 14 builds it (GCC 12 the Release tree, so both compilers
-  # build the library): side by side, 9.5 % less CPU than GCC's over the same 23 unity TUs and half
-  # the peak memory (README.md "Sanitizers").
+  # and file:line come from ASan's handle_sigill). -O0: the compile is the cost (the whole tree under
+  # clang: 428 s of CPU at -O0, 919 s at -Og), except for the three test executables whose runs
+  # are ~10x slower at -O0, which stay at -Og (LONG_RUNS, cmake/WolfpackTesting.cmake). -g1: line
+  # tables only, so reports still name file:line, at 0.57x the compile time of -g. clang 14 builds
+  # it (GCC 12 the Release tree, so both compilers build the library): side by side, 9.5 % less CPU
+  # than GCC's over the same 23 unity TUs and half the peak memory (README.md "Sanitizers").
   tu_times=${WOLFPACK_TU_TIMES_DIR:+$WOLFPACK_TU_TIMES_DIR/release.txt}
   timed test.configure cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DWOLFPACK_BUILD_TESTS=ON \
     -DWOLFPACK_UNIT_TESTS=OFF -DWOLFPACK_BUILD_EXAMPLES=ON -DWOLFPACK_BUILD_BENCHMARKS=ON \
     -DWOLFPACK_FIRMWARE_CHECKS=ON "-DWOLFPACK_TU_TIMES=${tu_times}"
   tu_times=${WOLFPACK_TU_TIMES_DIR:+$WOLFPACK_TU_TIMES_DIR/sanitize.txt}
   timed unit.configure cmake -S . -B "$build-sanitize" -DCMAKE_CXX_COMPILER=clang++ \
-    -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-Og -g1" \
+    -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O0 -g1" -DWOLFPACK_TEST_LONG_RUN_FLAGS=-Og \
     -DWOLFPACK_SANITIZE=address,undefined -DWOLFPACK_UBSAN_TRAP=ON -DWOLFPACK_BUILD_TESTS=ON -DWOLFPACK_UNIT_TESTS=ON \
     -DWOLFPACK_BUILD_EXAMPLES=OFF -DWOLFPACK_BUILD_BENCHMARKS=OFF -DWOLFPACK_FIRMWARE_CHECKS=OFF \
     -DWOLFPACK_CHECK_HEADERS=OFF "-DWOLFPACK_TU_TIMES=${tu_times}"

@@ -1,4 +1,4 @@
-# wolfpack_add_test(<name> SOURCES <files...> [LIBS <targets...>] [COST <seconds>])
+# wolfpack_add_test(<name> SOURCES <files...> [LIBS <targets...>] [COST <seconds>] [LONG_RUNS])
 # One Catch2 executable per area; every TEST_CASE becomes its own ctest entry.
 # Tests that need ../shared/data read WOLFPACK_DATA_DIR and return 4 (skip) when it is missing.
 # Precompiled header (tests/CMakeLists.txt): a test that links wolfpack::ceres, directly, through a
@@ -44,12 +44,22 @@ endfunction()
 # theirs with CMAKE_CXX_FLAGS_DEBUG (.ci/run). Empty: the build type's flags for the tests too.
 set(WOLFPACK_TEST_OPTIMIZATION "-O1" CACHE STRING "Optimization of the test TUs in optimized builds (empty: the build type's)")
 
-# wolfpack_test_flags(<target>): what every test TU is compiled with (also the precompiled headers',
-# which must match).
+# The extra compile options of the test executables whose runs are long (wolfpack_add_test(…
+# LONG_RUNS)), after the build type's; empty: none. The test command's sanitize tree compiles every
+# test at -O0 and these at -Og: at -O0 under ASan + UBSan (clang 14) the tree's compile took 428 s of
+# CPU against 919 s at -Og, and the runs of all but these three executables as long as at -Og
+# (motion_tests 16 s -> 177 s, problem_memory_tests 8 -> 90 s, tiny_solver_tests 1.5 -> 18.5 s).
+set(WOLFPACK_TEST_LONG_RUN_FLAGS "" CACHE STRING "Extra compile options of the tests marked LONG_RUNS (e.g. -Og in a -O0 tree)")
+
+# wolfpack_test_flags(<target> [LONG_RUNS]): what every test TU is compiled with (also the
+# precompiled headers', which must match: LONG_RUNS tests have their own pair).
 function(wolfpack_test_flags target)
   if(WOLFPACK_TEST_OPTIMIZATION)
     target_compile_options(${target} PRIVATE
                            "$<$<CONFIG:Release,RelWithDebInfo,MinSizeRel>:${WOLFPACK_TEST_OPTIMIZATION}>")
+  endif()
+  if("LONG_RUNS" IN_LIST ARGN AND WOLFPACK_TEST_LONG_RUN_FLAGS)
+    target_compile_options(${target} PRIVATE ${WOLFPACK_TEST_LONG_RUN_FLAGS})
   endif()
   wolfpack_warnings(${target})
 endfunction()
@@ -65,7 +75,7 @@ set(WOLFPACK_TEST_UNITY_BATCH "4" CACHE STRING "Test files compiled together as 
 # CTestCostData.txt and starts tests in their order: the Release tree's 39 s victoria_park run came
 # last and ran alone for its last half minute.
 function(wolfpack_add_test name)
-  cmake_parse_arguments(ARG "" "COST" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "LONG_RUNS" "COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   if(WOLFPACK_TEST_UNITY_BATCH GREATER 1)
     set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE BATCH
@@ -75,12 +85,20 @@ function(wolfpack_add_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE WOLFPACK_DATA_DIR="${WOLFPACK_DATA_DIR}")
   _wolfpack_links_ceres(_ceres ${ARG_LIBS})
-  if(_ceres AND TARGET wolfpack_test_pch_ceres)
-    target_precompile_headers(${name} REUSE_FROM wolfpack_test_pch_ceres)
-  else()
-    target_precompile_headers(${name} REUSE_FROM wolfpack_test_pch)
+  set(_long "")
+  set(_pch_suffix "")
+  if(ARG_LONG_RUNS)
+    set(_long LONG_RUNS)
+    if(WOLFPACK_TEST_LONG_RUN_FLAGS)
+      set(_pch_suffix _long_runs)
+    endif()
   endif()
-  wolfpack_test_flags(${name})
+  if(_ceres AND TARGET wolfpack_test_pch_ceres)
+    target_precompile_headers(${name} REUSE_FROM wolfpack_test_pch_ceres${_pch_suffix})
+  else()
+    target_precompile_headers(${name} REUSE_FROM wolfpack_test_pch${_pch_suffix})
+  endif()
+  wolfpack_test_flags(${name} ${_long})
   set(_props SKIP_RETURN_CODE 4 ENVIRONMENT "WOLFPACK_DATA_DIR=${WOLFPACK_DATA_DIR}")
   if(ARG_COST)
     list(APPEND _props COST ${ARG_COST})

@@ -27,20 +27,35 @@ target_link_libraries(wolfpack_test_support PUBLIC wolfpack::wolfpack Catch2::Ca
 target_include_directories(wolfpack_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 wolfpack_test_flags(wolfpack_test_support)
 
-add_library(wolfpack_test_pch OBJECT pch_anchor.cpp)
-target_link_libraries(wolfpack_test_pch PRIVATE wolfpack::wolfpack Catch2::Catch2)
-target_precompile_headers(wolfpack_test_pch PRIVATE <Eigen/Core> <Eigen/Geometry> <catch2/catch.hpp>
-                                                   "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp")
-wolfpack_test_flags(wolfpack_test_pch)
-if(TARGET wolfpack::ceres)
-  # Linked like its users, so the definitions Ceres brings (GLOG_*) match and the .gch stays valid.
-  add_library(wolfpack_test_pch_ceres OBJECT pch_anchor.cpp)
-  target_link_libraries(wolfpack_test_pch_ceres PRIVATE wolfpack::ceres Catch2::Catch2)
-  target_precompile_headers(wolfpack_test_pch_ceres PRIVATE <Eigen/Core> <Eigen/Geometry> <ceres/ceres.h>
-                                                            <catch2/catch.hpp>
-                                                            "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp")
-  wolfpack_test_flags(wolfpack_test_pch_ceres)
+# With WOLFPACK_TEST_LONG_RUN_FLAGS a second pair (<name>_long_runs) is compiled with them, for the
+# LONG_RUNS tests: a precompiled header is only valid under the options it was built with.
+set(_pch_variants plain)
+if(WOLFPACK_TEST_LONG_RUN_FLAGS)
+  list(APPEND _pch_variants long_runs)
 endif()
+foreach(_variant IN LISTS _pch_variants)
+  if(_variant STREQUAL "long_runs")
+    set(_s _long_runs)
+    set(_long LONG_RUNS)
+  else()
+    set(_s "")
+    set(_long "")
+  endif()
+  add_library(wolfpack_test_pch${_s} OBJECT pch_anchor.cpp)
+  target_link_libraries(wolfpack_test_pch${_s} PRIVATE wolfpack::wolfpack Catch2::Catch2)
+  target_precompile_headers(wolfpack_test_pch${_s} PRIVATE <Eigen/Core> <Eigen/Geometry> <catch2/catch.hpp>
+                                                         "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp")
+  wolfpack_test_flags(wolfpack_test_pch${_s} ${_long})
+  if(TARGET wolfpack::ceres)
+    # Linked like its users, so the definitions Ceres brings (GLOG_*) match and the .gch stays valid.
+    add_library(wolfpack_test_pch_ceres${_s} OBJECT pch_anchor.cpp)
+    target_link_libraries(wolfpack_test_pch_ceres${_s} PRIVATE wolfpack::ceres Catch2::Catch2)
+    target_precompile_headers(wolfpack_test_pch_ceres${_s} PRIVATE <Eigen/Core> <Eigen/Geometry> <ceres/ceres.h>
+                                                                  <catch2/catch.hpp>
+                                                                  "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp")
+    wolfpack_test_flags(wolfpack_test_pch_ceres${_s} ${_long})
+  endif()
+endforeach()
 
 # The unit tests (WOLFPACK_UNIT_TESTS, top-level CMakeLists.txt): the layers', then each plugin's.
 # The slowest to compile first (CI's slowest-TU list), so that no large TU starts last on its own.

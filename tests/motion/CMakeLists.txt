@@ -11,4 +11,4 @@ else()
   message(WARNING "Ceres not found: the motion Jacobian autodiff cross-checks are not built")
 endif()
 list(APPEND _motion_sources doc_snippets_test.cpp)  # the headers' "Minimal use" blocks
-wolfpack_add_test(motion_tests SOURCES ${_motion_sources} LIBS ${_motion_libs})
+wolfpack_add_test(motion_tests SOURCES ${_motion_sources} LIBS ${_motion_libs} LONG_RUNS)

@@ -47,5 +47,5 @@ endif()
 # (tests/support/counting_allocator.hpp) replaces the global operator new.
 if(TARGET wolfpack::ceres)
   wolfpack_add_test(problem_memory_tests SOURCES memory_test.cpp
-                    LIBS wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_absolute wolfpack::plugin_imu)
+                    LIBS wolfpack::ceres wolfpack::plugin_odometry wolfpack::plugin_absolute wolfpack::plugin_imu LONG_RUNS)
 endif()

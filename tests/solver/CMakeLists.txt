@@ -9,4 +9,4 @@ else()
 endif()
 
 # solver/tiny/: no Ceres (the fixed-capacity back-end and the IMU + fix window).
-wolfpack_add_test(tiny_solver_tests SOURCES tiny_window_test.cpp)
+wolfpack_add_test(tiny_solver_tests SOURCES tiny_window_test.cpp LONG_RUNS)
