@@ -36,7 +36,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <random>
@@ -165,5 +164,14 @@ void runStream(benchmark::State& state, const typename Pre::Model& model, const 
 
 template <template <class> class M, class S, Track kTrack>
 using Pre = motion::Preintegrator<M, S, kCapacity, kTrack>;
+
+/// One model's stream in double, and its "flop" from the same model on Counted: make(S{}) builds
+/// the model M<S>, so both come from one expression.
+template <template <class> class M, Track kTrack, class Data, class Make>
+void runModelStream(benchmark::State& state, Make make, const Stream<Data>& stream,
+                    const typename M<double>::Calib& calib) {
+  runStream<Pre<M, double, kTrack>>(state, make(double{}), stream, calib,
+                                    flopsPerSample<M, kTrack>(make(Counted{}), stream, calib.template cast<Counted>()));
+}
 
 }  // namespace wolfpack::bench

@@ -6,9 +6,6 @@
 #include <Eigen/Core>
 
 #include <cstdint>
-#include <cstdlib>
-#include <memory>
-#include <random>
 
 namespace {
 
@@ -38,14 +35,12 @@ static_assert(!motion::HasFusedStep<ImuGeneric<double>> && motion::HasFusedStep<
 
 template <Track kTrack>
 void StreamImu(benchmark::State& s) {
-  runStream<Pre<motion::Imu, double, kTrack>>(s, imuModel<double>(), imuStream(), imuBias<double>(),
-                                              flopsPerSample<motion::Imu, kTrack>(imuModel<Counted>(), imuStream(), imuBias<Counted>()));
+  runModelStream<motion::Imu, kTrack>(s, [](auto x) { return imuModel<decltype(x)>(); }, imuStream(), imuBias<double>());
 }
 template <Track kTrack>
 void StreamImuBodyFrame(benchmark::State& s) {
-  runStream<Pre<motion::Imu, double, kTrack>>(
-      s, imuModel<double>(false), imuStream(), imuBias<double>(),
-      flopsPerSample<motion::Imu, kTrack>(imuModel<Counted>(false), imuStream(), imuBias<Counted>()));
+  runModelStream<motion::Imu, kTrack>(s, [](auto x) { return imuModel<decltype(x)>(false); }, imuStream(),
+                                      imuBias<double>());
 }
 template <Track kTrack>
 void StreamImuFloat(benchmark::State& s) {
@@ -53,9 +48,8 @@ void StreamImuFloat(benchmark::State& s) {
 }
 template <Track kTrack>
 void StreamImuGeneric(benchmark::State& s) {
-  runStream<Pre<ImuGeneric, double, kTrack>>(
-      s, ImuGeneric<double>(imuModel<double>().params()), imuStream(), imuBias<double>(),
-      flopsPerSample<ImuGeneric, kTrack>(ImuGeneric<Counted>(imuModel<Counted>().params()), imuStream(), imuBias<Counted>()));
+  runModelStream<ImuGeneric, kTrack>(
+      s, [](auto x) { return ImuGeneric<decltype(x)>(imuModel<decltype(x)>().params()); }, imuStream(), imuBias<double>());
 }
 
 /// The external-style baseline: fixed-size model Jacobians, then dense heap products over 15 states.

@@ -9,10 +9,7 @@
 
 #include <Eigen/Core>
 
-#include <cstdint>
-#include <cstdlib>
-#include <memory>
-#include <random>
+#include <cmath>
 
 namespace {
 
@@ -59,26 +56,20 @@ const Stream<Eigen::Vector2d>& wheelStream() {
 
 template <Track kTrack>
 void StreamOdom2d(benchmark::State& s) {
-  runStream<Pre<motion::Odom2d, double, kTrack>>(s, motion::Odom2d<double>(), odom2dStream(), {},
-                                                 flopsPerSample<motion::Odom2d, kTrack>(motion::Odom2d<Counted>(), odom2dStream(), {}));
+  runModelStream<motion::Odom2d, kTrack>(s, [](auto x) { return motion::Odom2d<decltype(x)>(); }, odom2dStream(), {});
 }
 template <Track kTrack>
 void StreamOdom2dTwist(benchmark::State& s) {
-  runStream<Pre<motion::Odom2dTwist, double, kTrack>>(
-      s, motion::Odom2dTwist<double>(), twistStream(), {},
-      flopsPerSample<motion::Odom2dTwist, kTrack>(motion::Odom2dTwist<Counted>(), twistStream(), {}));
+  runModelStream<motion::Odom2dTwist, kTrack>(s, [](auto x) { return motion::Odom2dTwist<decltype(x)>(); }, twistStream(), {});
 }
 template <Track kTrack>
 void StreamOdom3d(benchmark::State& s) {
-  runStream<Pre<motion::Odom3d, double, kTrack>>(s, motion::Odom3d<double>(), odom3dStream(), {},
-                                                 flopsPerSample<motion::Odom3d, kTrack>(motion::Odom3d<Counted>(), odom3dStream(), {}));
+  runModelStream<motion::Odom3d, kTrack>(s, [](auto x) { return motion::Odom3d<decltype(x)>(); }, odom3dStream(), {});
 }
 template <Track kTrack>
 void StreamDiffDrive(benchmark::State& s) {
-  runStream<Pre<motion::DiffDrive, double, kTrack>>(
-      s, motion::DiffDrive<double>(), wheelStream(), Eigen::Vector3d(0.1, 0.1, 0.5),
-      flopsPerSample<motion::DiffDrive, kTrack>(motion::DiffDrive<Counted>(), wheelStream(),
-                                                Eigen::Vector3d(0.1, 0.1, 0.5).cast<Counted>()));
+  runModelStream<motion::DiffDrive, kTrack>(s, [](auto x) { return motion::DiffDrive<decltype(x)>(); }, wheelStream(),
+                                            Eigen::Vector3d(0.1, 0.1, 0.5));
 }
 
 [[maybe_unused]] const bool registered = [] {
