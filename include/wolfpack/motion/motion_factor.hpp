@@ -6,6 +6,10 @@
 // model's State) and the calibration. When the model's calibration is dynamic (IMU biases: one block
 // per keyframe), the residual also holds the random-walk part W_c (c_j − c_i), W_c = Q_c(T)^{-T/2}.
 //   Residual layout: [ delta error (kDeltaDim) ; calibration drift (kCalibDim, dynamic only) ].
+// A combined model's motion (Combined<M>: Σ = [Q_Δ, C; Cᵀ, Σ_c] jointly over (Δ, c_j − c_i)) is whitened
+// by Σ's own lower square root: with W = L⁻¹ (Q_Δ = L Lᵀ), V = W C, W_c = (Σ_c − Vᵀ V)^{-1/2} (lower)
+// and K = −W_c Vᵀ, the drift rows become K r_Δ + W_c (c_j − c_i) (their Jacobians K J_Δ + …): a 15×15
+// whitening for the IMU without forming it. For a plain motion C = 0, K = 0 and Σ_c = Q_c(T).
 //
 // Minimal use:
 //   motion::MotionFactor<motion::Imu<double>> f(pre.model(), pre.result());
@@ -43,6 +47,7 @@ class MotionFactor {
   static constexpr int kStateDim = Model::kStateDim;
   static constexpr int kCalibDim = Model::kCalibDim;
   static constexpr bool kDrift = Model::kDynamicCalib;
+  static constexpr bool kCombined = IsCombined<Model>;
   static constexpr int kResidualDim = kDeltaDim + (kDrift ? kCalibDim : 0);
   using State = typename Model::State;
   using Calib = typename Model::Calib;
@@ -51,6 +56,7 @@ class MotionFactor {
   using J_res_calib = Eigen::Matrix<S, kResidualDim, kCalibDim>;
   using SqrtInfo = Eigen::Matrix<S, kDeltaDim, kDeltaDim>;
   using CalibSqrtInfo = Eigen::Matrix<S, kCalibDim, kCalibDim>;
+  using CrossWeight = Eigen::Matrix<S, kCombined ? kCalibDim : 0, kDeltaDim>;  // K (a combined model's)
 
   /// An empty factor (valid() false): a placeholder in fixed-capacity storage (solver/tiny/).
   MotionFactor() = default;
@@ -58,7 +64,14 @@ class MotionFactor {
   MotionFactor(const Model& model, const PreintegratedMotion<Model>& motion) : model_(model), motion_(motion) {
     valid_ = sqrtInformation(motion.covariance, W_);
     WJ_ = detail::mul(W_, motion.J_delta_calib);  // not W_ * …: a 9×9·9×6 GEMM (detail/fixed_size.hpp)
-    if constexpr (kDrift) valid_ = sqrtInformation(model.calibDriftCovariance(motion.duration()), W_c_) && valid_;
+    if constexpr (kCombined) {
+      const typename T_::CalibJac V = detail::mul(W_, motion.cross_covariance);
+      const CalibSqrtInfo schur = motion.calib_covariance - detail::mul(V.transpose(), V);
+      valid_ = sqrtInformation(schur, W_c_) && valid_;
+      K_ = -detail::mul(W_c_, V.transpose());
+    } else if constexpr (kDrift) {
+      valid_ = sqrtInformation(model.calibDriftCovariance(motion.duration()), W_c_) && valid_;
+    }
   }
 
   /// The same factor on another scalar (e.g. ceres::Jet): the square-root informations are cast, not
@@ -70,6 +83,7 @@ class MotionFactor {
     f.W_ = W_.template cast<T>();
     f.W_c_ = W_c_.template cast<T>();
     f.WJ_ = WJ_.template cast<T>();
+    if constexpr (kCombined) f.K_ = K_.template cast<T>();
     f.valid_ = valid_;
     return f;
   }
@@ -116,11 +130,11 @@ class MotionFactor {
       }
       if (J_r_xi) {
         J_r_xi->template topRows<kDeltaDim>() = G_J_i;
-        if constexpr (kDrift) J_r_xi->template bottomRows<kCalibDim>().setZero();
+        if constexpr (kDrift) driftRows(*J_r_xi);
       }
       if (J_r_xj) {
         J_r_xj->template topRows<kDeltaDim>() = G_J_j;
-        if constexpr (kDrift) J_r_xj->template bottomRows<kCalibDim>().setZero();
+        if constexpr (kDrift) driftRows(*J_r_xj);
       }
     }
     if (kCalibDim > 0 && J_r_ci) {
@@ -134,7 +148,15 @@ class MotionFactor {
     }
     if constexpr (kDrift) {
       r.template tail<kCalibDim>() = lowerTimes(W_c_, Calib(c_j - c_i));
-      if (J_r_ci) J_r_ci->template bottomRows<kCalibDim>() = -W_c_;
+      if constexpr (kCombined) r.template tail<kCalibDim>() += K_.lazyProduct(r.template head<kDeltaDim>());
+      if (J_r_ci) {
+        if constexpr (kCombined) {
+          driftRows(*J_r_ci);
+          J_r_ci->template bottomRows<kCalibDim>() -= W_c_;
+        } else {
+          J_r_ci->template bottomRows<kCalibDim>() = -W_c_;
+        }
+      }
       if (J_r_cj) {
         J_r_cj->template topRows<kDeltaDim>().setZero();
         J_r_cj->template bottomRows<kCalibDim>() = W_c_;
@@ -163,6 +185,15 @@ class MotionFactor {
   /// vectorized (factor/imu: residual 210 against 203 ns, with Jacobians equal), one instantiation; the
   /// former per-row products (head<k + 1>, N of them) made the IMU factor's residual 5 s of template
   /// instantiation in every TU that used it (clang -ftime-trace).
+  /// The drift rows of a Jacobian from its delta rows: K J_Δ (combined), 0 otherwise.
+  template <int C>
+  void driftRows(Eigen::Matrix<S, kResidualDim, C>& J) const {
+    if constexpr (kCombined)
+      J.template bottomRows<kCalibDim>() = K_.lazyProduct(J.template topRows<kDeltaDim>());
+    else
+      J.template bottomRows<kCalibDim>().setZero();
+  }
+
   template <int N>
   static Eigen::Matrix<S, N, 1> lowerTimes(const Eigen::Matrix<S, N, N>& W, const Eigen::Matrix<S, N, 1>& v) {
     return W.lazyProduct(v);
@@ -183,6 +214,7 @@ class MotionFactor {
   SqrtInfo W_ = SqrtInfo::Zero();
   CalibSqrtInfo W_c_ = CalibSqrtInfo::Zero();
   typename T_::CalibJac WJ_ = T_::CalibJac::Zero();  // W·J_Δ_c, the constant part of J_r_c
+  [[no_unique_address]] CrossWeight K_ = CrossWeight::Zero();  // −W_c Vᵀ: the drift rows' share of r_Δ
   bool valid_ = false;
 };
 

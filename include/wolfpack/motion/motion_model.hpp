@@ -18,6 +18,8 @@
 //   calibDriftCovariance(T) when kDynamicCalib.
 // Optionally `step(Δ̄, Q*, J*, u, c̄, dt)`, a fused update that exploits the model's sparsity; the
 // pre-integrator uses it when present, and tests compare it with the generic referenceStep().
+// Optionally `stepCombined(Δ̄, Q, J, C, Σ_c, u, c̄, dt)`, the fused step of the model's combined form
+// (Combined<M> below: the calibration's walk inside the buffer); referenceStep's combined form otherwise.
 // Optionally `bool inRange(u)`: whether a finite sample is within the sensor's measurement range;
 // the pre-integrator refuses one that is not (Status::kBeyondRange) before integrating it.
 // Optionally `bool covarianceValid(u)`: for a sample that carries its own covariance
@@ -76,6 +78,23 @@ struct ModelTypes {
   using J_state_delta = Eigen::Matrix<S, M::kStateDim, M::kDeltaDim>;
   using J_delta_state = Eigen::Matrix<S, M::kDeltaDim, M::kStateDim>;
 };
+
+/// The combined form of a model with a dynamic calibration (GTSAM's CombinedImuFactor for the IMU):
+/// the same model, whose pre-integration also integrates the calibration's random walk inside the
+/// buffer (preintegrator.hpp) and whose motion factor whitens by the joint covariance of
+/// (Δ, c_j − c_i) (motion_factor.hpp). A type of its own, so that every other model pays nothing.
+template <class M>
+struct Combined : M {
+  static_assert(M::kDynamicCalib, "wolfpack::motion::Combined<M>: the combined form integrates the calibration's "
+                                  "random walk; M::kDynamicCalib is false");
+  static constexpr bool kCombined = true;
+  using M::M;
+  Combined() = default;
+  Combined(const M& m) : M(m) {}  // NOLINT: a model converts to its combined form
+};
+
+template <class M>
+concept IsCombined = requires { requires M::kCombined; };
 
 /// The optional covariance floor (see above).
 template <class M>

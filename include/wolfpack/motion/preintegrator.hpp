@@ -29,7 +29,13 @@
 // Invariants: no heap allocation after construction, no exceptions; a refused call (a Status other
 // than kOk) changes nothing. Track::kDelta integrates Δ̄ only (no covariance, no J_Δ_c);
 // Track::kDeltaCalib Δ̄ and J_Δ_c (calibration correction without a covariance: covariance() and
-// result().covariance stay zero, for a caller that keeps its own).
+// result().covariance stay zero, for a caller that keeps its own). A combined model (Combined<M>,
+// motion_model.hpp; e.g. ImuCombined) also integrates the calibration's random walk *inside* the
+// buffer under Track::kAll: the joint covariance of (Δ, c_end − c_start), as GTSAM's
+// CombinedImuFactor (15×15 for the IMU):
+//   Σ = [Q_Δ, C; Cᵀ, Σ_c],  per sample with F = J_Δ_δ J_δ_v J_v_c (the calibration's input matrix):
+//   Q_Δ ← A Q_Δ Aᵀ + A C Fᵀ + F Cᵀ Aᵀ + F Σ_c Fᵀ + B Q_u Bᵀ,  C ← A C + F Σ_c,  Σ_c ← Σ_c + Q_c(dt),
+// so Q_Δ also holds what the drift during the buffer does to Δ (kAll assumes c constant inside it).
 //
 // WARNING
 //  * state() uses Δ̄ (the delta at c̄); correctedDelta(c) applies the first-order calibration
@@ -58,9 +64,21 @@ struct PreintegratorParams {
   Duration max_gap = Duration::fromSeconds(1.0);  // a longer time step is refused (kGap)
 };
 
-/// The result of one buffer: what a motion factor needs.
+namespace detail {
+/// What a combined model's buffer adds (Combined<M>): Σ_Δc, and Σ_cc of c_end − c_start. Empty for
+/// any other model, so they pay nothing for it (no storage, no code).
+template <class Model, bool = IsCombined<Model>>
+struct CalibWalk {};
 template <class Model>
-struct PreintegratedMotion {
+struct CalibWalk<Model, true> {
+  typename ModelTypes<Model>::CalibJac cross_covariance = ModelTypes<Model>::CalibJac::Zero();
+  typename ModelTypes<Model>::CalibCov calib_covariance = ModelTypes<Model>::CalibCov::Zero();
+};
+}  // namespace detail
+
+/// The result of one buffer: what a motion factor needs (a combined model's: also detail::CalibWalk).
+template <class Model>
+struct PreintegratedMotion : detail::CalibWalk<Model> {
   using T_ = ModelTypes<Model>;
   using S = typename Model::Scalar;
   typename Model::Delta delta = Model::Delta::identity();            // Δ̄
@@ -85,6 +103,10 @@ struct PreintegratedMotion {
     r.covariance = covariance.template cast<T>();
     r.J_delta_calib = J_delta_calib.template cast<T>();
     r.calib = calib.template cast<T>();
+    if constexpr (IsCombined<Model>) {
+      r.cross_covariance = this->cross_covariance.template cast<T>();
+      r.calib_covariance = this->calib_covariance.template cast<T>();
+    }
     r.t_origin = t_origin;
     r.t_end = t_end;
     return r;
@@ -92,16 +114,19 @@ struct PreintegratedMotion {
 };
 
 /// The paper's pipeline, dense and generic: the reference every fused model step is tested against.
+/// With C and Σ_c (a combined model's buffer, a dynamic calibration): the combined form above.
 template <class Model>
 void referenceStep(const Model& m, typename Model::Delta& D, typename ModelTypes<Model>::DeltaCov* Q,
                    typename ModelTypes<Model>::CalibJac* J, const typename Model::Data& u,
-                   const typename Model::Calib& c, typename Model::Scalar dt) {
+                   const typename Model::Calib& c, typename Model::Scalar dt,
+                   typename ModelTypes<Model>::CalibJac* C = nullptr, typename ModelTypes<Model>::CalibCov* Sc = nullptr) {
   using T_ = ModelTypes<Model>;
+  using detail::mul;
   typename T_::J_v_u J_v_u;
   typename T_::J_v_c J_v_c;
   typename T_::J_delta_v J_d_v;
   typename T_::J_delta_delta J_D_D, J_D_d;
-  const bool jac = Q || J;
+  const bool jac = Q || J || C;
   const auto v = m.calibrate(u, c, jac ? &J_v_u : nullptr, jac ? &J_v_c : nullptr);
   const auto d = m.delta(v, dt, jac ? &J_d_v : nullptr);
   D = m.compose(D, d, dt, jac ? &J_D_D : nullptr, jac ? &J_D_d : nullptr);
@@ -111,6 +136,14 @@ void referenceStep(const Model& m, typename Model::Delta& D, typename ModelTypes
     const Eigen::Matrix<typename Model::Scalar, Model::kDeltaDim, Model::kDataDim> B = J_D_v * J_v_u;
     *Q = J_D_D * *Q * J_D_D.transpose() + B * m.dataCovariance(u, dt) * B.transpose();
     if constexpr (HasCovarianceFloor<Model>) *Q += J_D_d * m.covarianceFloor(dt) * J_D_d.transpose();
+  }
+  if constexpr (Model::kDynamicCalib) {
+    if (Q && C && Sc) {  // the walk's terms, from C and Σ_c before this sample (Q_Δ's do not need them)
+      const typename T_::CalibJac F = J_D_v * J_v_c, AC = mul(J_D_D, *C);
+      *Q += mul(AC, F.transpose()) + mul(F, AC.transpose()) + mul(mul(F, *Sc), F.transpose());
+      *C = AC + mul(F, *Sc);
+      *Sc += m.calibDriftCovariance(dt);
+    }
   }
   if (J) *J = J_D_D * *J + J_D_v * J_v_c;
 }
@@ -122,6 +155,15 @@ concept HasFusedFrame = requires(const Model& m, const typename Model::Delta& D,
   m.fusedToRight(D, Q, J);
 };
 
+/// The fused step's combined form, stepCombined(Δ̄, Q, J, C, Σ_c, u, c̄, dt) (motion_model.hpp).
+template <class Model>
+concept HasFusedCombinedStep =
+    requires(const Model& m, typename Model::Delta& D, typename ModelTypes<Model>::DeltaCov& Q,
+             typename ModelTypes<Model>::CalibJac& J, typename ModelTypes<Model>::CalibCov& Sc,
+             const typename Model::Data& u, const typename Model::Calib& c, typename Model::Scalar dt) {
+      m.stepCombined(D, Q, J, J, Sc, u, c, dt);
+    };
+
 template <class Model>
 concept HasFusedStep = requires(const Model& m, typename Model::Delta& D, typename ModelTypes<Model>::DeltaCov* Q,
                                 typename ModelTypes<Model>::CalibJac* J, const typename Model::Data& u,
@@ -132,17 +174,26 @@ concept HasFusedStep = requires(const Model& m, typename Model::Delta& D, typena
 /// Δ₁₃ = Δ₁₂ ∘ Δ₂₃ with Q₁₃ = A Q₁₂ Aᵀ + B Q₂₃ Bᵀ and J₁₃ = A J₁₂ + B J₂₃ (A, B the Jacobians of ∘).
 /// Both must have been integrated with the same calibration c̄ and be consecutive; otherwise
 /// kOutOfRange and `out` is untouched.
+/// Two results of a combined model join with the drift of the first inside the second:
+/// Δ₂₃ depends on c₂ − c₁ through J₂₃, so with D = B J₂₃,
+///   Q₁₃ = A Q₁₂ Aᵀ + B Q₂₃ Bᵀ + D Σ₁₂ Dᵀ + A C₁₂ Dᵀ + D C₁₂ᵀ Aᵀ,  C₁₃ = A C₁₂ + D Σ₁₂ + B C₂₃,
+///   Σ₁₃ = Σ₁₂ + Σ₂₃ — the same result as one buffer over both.
 template <class Model>
 [[nodiscard]] Status join(const Model& m, const PreintegratedMotion<Model>& a, const PreintegratedMotion<Model>& b,
                           PreintegratedMotion<Model>& out) {
+  using detail::mul;  // not operator*: 9×9 products would take Eigen's blocked GEMM (detail/fixed_size.hpp)
   if (a.t_end != b.t_origin || a.calib != b.calib) return Status::kOutOfRange;
   typename ModelTypes<Model>::J_delta_delta A, B;
   PreintegratedMotion<Model> r;
   r.delta = m.compose(a.delta, b.delta, b.duration(), &A, &B);
-  // detail::mul, not operator*: 9×9 products would take Eigen's blocked GEMM (detail/fixed_size.hpp).
-  r.covariance = detail::mul(detail::mul(A, a.covariance), A.transpose()) +
-                 detail::mul(detail::mul(B, b.covariance), B.transpose());
-  r.J_delta_calib = detail::mul(A, a.J_delta_calib) + detail::mul(B, b.J_delta_calib);
+  r.covariance = mul(mul(A, a.covariance), A.transpose()) + mul(mul(B, b.covariance), B.transpose());
+  if constexpr (IsCombined<Model>) {
+    const typename ModelTypes<Model>::CalibJac D = mul(B, b.J_delta_calib), AC = mul(A, a.cross_covariance);
+    r.covariance += mul(mul(D, a.calib_covariance), D.transpose()) + mul(AC, D.transpose()) + mul(D, AC.transpose());
+    r.cross_covariance = AC + mul(D, a.calib_covariance) + mul(B, b.cross_covariance);
+    r.calib_covariance = a.calib_covariance + b.calib_covariance;
+  }
+  r.J_delta_calib = mul(A, a.J_delta_calib) + mul(B, b.J_delta_calib);
   r.calib = a.calib;
   r.t_origin = a.t_origin;
   r.t_end = b.t_end;
@@ -167,6 +218,7 @@ class Preintegrator {
   using State = typename Model::State;
   using DeltaCov = typename T_::DeltaCov;
   using CalibJac = typename T_::CalibJac;
+  using CalibCov = typename T_::CalibCov;
   using Params = PreintegratorParams<Model>;
   static constexpr std::size_t kCapacity = Capacity;
 
@@ -212,6 +264,17 @@ class Preintegrator {
   /// Q_Δ and J_Δ_c in the right tangent of Δ̄ (a fused model step may keep them in its own frame).
   DeltaCov covariance() const { return rightFrame(cov_); }
   CalibJac jacobianCalib() const { return rightFrame(J_calib_); }
+  /// A combined model's: Σ_Δc (right tangent of Δ̄) and Σ_cc of the calibration's drift over the buffer.
+  CalibJac crossCovariance() const
+    requires IsCombined<Model>
+  {
+    return rightFrame(walk_.cross_covariance);
+  }
+  const CalibCov& calibCovariance() const
+    requires IsCombined<Model>
+  {
+    return walk_.calib_covariance;
+  }
   const Calib& calibration() const { return calib_; }
   const Model& model() const { return model_; }
   const Params& params() const { return params_; }
@@ -224,6 +287,10 @@ class Preintegrator {
     r.delta = delta_;
     r.covariance = covariance();
     r.J_delta_calib = jacobianCalib();
+    if constexpr (IsCombined<Model>) {
+      r.cross_covariance = crossCovariance();
+      r.calib_covariance = walk_.calib_covariance;
+    }
     r.calib = calib_;
     r.t_origin = origin_;
     r.t_end = last();
@@ -310,15 +377,22 @@ class Preintegrator {
     delta_ = Delta::identity();
     cov_.setZero();
     J_calib_.setZero();
+    walk_ = {};
   }
 
   void step(S dt, const Data& u) {
     DeltaCov* Q = kTrack == Track::kAll ? &cov_ : nullptr;
     CalibJac* J = kTrack != Track::kDelta ? &J_calib_ : nullptr;
-    if constexpr (HasFusedStep<Model>)
+    if constexpr (IsCombined<Model> && kTrack == Track::kAll) {
+      if constexpr (HasFusedCombinedStep<Model>)
+        model_.stepCombined(delta_, cov_, J_calib_, walk_.cross_covariance, walk_.calib_covariance, u, calib_, dt);
+      else
+        referenceStep(model_, delta_, Q, J, u, calib_, dt, &walk_.cross_covariance, &walk_.calib_covariance);
+    } else if constexpr (HasFusedStep<Model>) {
       model_.step(delta_, Q, J, u, calib_, dt);
-    else
+    } else {
       referenceStep(model_, delta_, Q, J, u, calib_, dt);
+    }
   }
 
   /// The right-tangent form of what step() keeps: the identity unless the model's fused step keeps Q_Δ
@@ -361,6 +435,7 @@ class Preintegrator {
   Delta delta_ = Delta::identity();
   DeltaCov cov_ = DeltaCov::Zero();
   CalibJac J_calib_ = CalibJac::Zero();
+  [[no_unique_address]] detail::CalibWalk<Model> walk_;  // a combined model's (Σ_Δc in the fused step's frame)
   std::array<Entry, Capacity> buffer_{};
   std::size_t size_ = 0;
 };

@@ -211,27 +211,40 @@ class Imu {
   /// mirrored; the rotation rows of J_Δ_c never depend on b_a (that block stays zero).
   void step(Delta& D, typename T_::DeltaCov* Q, typename T_::CalibJac* J, const Data& u, const Calib& c,
             S dt) const {
-    const Vec3 a = mounted_ ? Vec3(params_.R_b_s * (u.template head<3>() - c.template head<3>()))
-                            : Vec3(u.template head<3>() - c.template head<3>());
-    const Vec3 w = mounted_ ? Vec3(params_.R_b_s * (u.template tail<3>() - c.template tail<3>()))
-                            : Vec3(u.template tail<3>() - c.template tail<3>());
-    Mat3 Jr;
-    const lie::SO3<S> dR = lie::SO3<S>::exp(w * dt, (Q || J) ? &Jr : nullptr);
-    const Mat3 R = D.R.rotation();
-    const Vec3 k = R * a;  // the acceleration in the delta's start frame
-    const S h = S(0.5) * dt * dt;
-    D.p() += D.v() * dt + h * k;
-    D.v() += dt * k;
-    D.R = D.R.compose(dR);
+    Mat3 Jr, R;
+    Vec3 k;
+    const S h = advance(D, u, c, dt, (Q || J) ? &Jr : nullptr, R, k);
     if (Q || J) {
       const Mat3 RJr = D.R.rotation() * Jr;  // G / dt
-      if (Q) covarianceStep(*Q, k, RJr, dt, h);
-      if (J) calibJacobianStep(*J, k, R, RJr, dt, h);
+      if (Q) covarianceStep<false>(*Q, k, RJr, dt, h, S(0), S(0));
+      if (J)
+        calibJacobianStep(*J, k, mounted_ ? Mat3(R * params_.R_b_s) : R, mounted_ ? Mat3(RJr * params_.R_b_s) : RJr,
+                          dt, h);
     }
   }
 
-  /// Maps a Q_Δ and J_Δ_c kept by step() (rotation in the start frame) to the right tangent of D:
-  /// T = diag(I, I, ΔRᵀ), Q ← T Q Tᵀ, J ← T J.
+  /// step() with the biases' random walk inside the buffer (ImuCombined, preintegrator.hpp), C = Σ_Δb
+  /// and Σ_c = Σ_bb so far: F = −[½dt² X, 0; dt X, 0; 0, dt Y], X = ΔR R_b_s, Y = G/dt R_b_s, and
+  /// Σ_c = diag(s_a I, s_g I) (isotropic walks), so F Σ_c Fᵀ = [¼dt⁴ s_a I, ½dt³ s_a I, 0; ·, dt² s_a I,
+  /// 0; ·, ·, s_g G Gᵀ] joins the noise terms, and A C Fᵀ + F Cᵀ Aᵀ is two 9×3·3×3 products
+  /// (crossStep). A function of its own, so that step()'s code (and the firmware's flash) has none of it.
+  void stepCombined(Delta& D, typename T_::DeltaCov& Q, typename T_::CalibJac& J, typename T_::CalibJac& C,
+                    typename T_::CalibCov& Sc, const Data& u, const Calib& c, S dt) const {
+    Mat3 Jr, R;
+    Vec3 k;
+    const S h = advance(D, u, c, dt, &Jr, R, k);
+    const Mat3 RJr = D.R.rotation() * Jr;
+    const Mat3 X = mounted_ ? Mat3(R * params_.R_b_s) : R;
+    const Mat3 Y = mounted_ ? Mat3(RJr * params_.R_b_s) : RJr;
+    const S s_a = Sc(0, 0), s_g = Sc(3, 3);
+    covarianceStep<true>(Q, k, RJr, dt, h, s_a, s_g);
+    crossStep(Q, C, k, X, Y, dt, h, s_a, s_g);
+    Sc.diagonal() += calibDriftCovariance(dt).diagonal();  // diagonal: isotropic walks
+    calibJacobianStep(J, k, X, Y, dt, h);
+  }
+
+  /// Maps a Q_Δ and J_Δ_c (or Σ_Δc) kept by step() (rotation in the start frame) to the right tangent
+  /// of D: T = diag(I, I, ΔRᵀ), Q ← T Q Tᵀ, J ← T J.
   void fusedToRight(const Delta& D, typename T_::DeltaCov* Q, typename T_::CalibJac* J) const {
     const Mat3 R = D.R.rotation();
     if (Q) {
@@ -243,6 +256,25 @@ class Imu {
   }
 
  private:
+  /// Δ̄ ← Δ̄ ∘ δ for sample u: returns ½dt², with ΔR before the step (R), the acceleration in the
+  /// delta's start frame (k = ΔR a) and Jr(ω dt) when asked. step() and stepCombined() each write
+  /// their covariance part themselves: one step template under both, with the form as a parameter,
+  /// cost the Cortex-M4F 16 % more instructions per plain sample (1905 → 2217 at -O2; measured).
+  S advance(Delta& D, const Data& u, const Calib& c, S dt, Mat3* Jr, Mat3& R, Vec3& k) const {
+    const Vec3 a = mounted_ ? Vec3(params_.R_b_s * (u.template head<3>() - c.template head<3>()))
+                            : Vec3(u.template head<3>() - c.template head<3>());
+    const Vec3 w = mounted_ ? Vec3(params_.R_b_s * (u.template tail<3>() - c.template tail<3>()))
+                            : Vec3(u.template tail<3>() - c.template tail<3>());
+    const lie::SO3<S> dR = lie::SO3<S>::exp(w * dt, Jr);
+    R = D.R.rotation();
+    k = R * a;
+    const S h = S(0.5) * dt * dt;
+    D.p() += D.v() * dt + h * k;
+    D.v() += dt * k;
+    D.R = D.R.compose(dR);
+    return h;
+  }
+
   template <class JA, class JB>
   NavState<S> composeWithGravity(const NavState<S>& A, const NavState<S>& B, S dt, const Vec3& g, JA* J_A,
                                  JB* J_B) const {
@@ -273,9 +305,11 @@ class Imu {
     return out;
   }
 
-  /// Q ← J_Δ_Δ Q J_Δ_Δᵀ + B Q_u Bᵀ in the start frame, K = −[k]×: with M = J_Δ_Δ Q,
+  /// Q ← J_Δ_Δ Q J_Δ_Δᵀ + B Q_u Bᵀ (+ F Σ_c Fᵀ when combined) in the start frame, K = −[k]×: with
+  /// M = J_Δ_Δ Q,
   /// Q' = [M_pp + dt M_pv + ½dt² M_pθ Kᵀ, M_pv + dt M_pθ Kᵀ, M_pθ; ·, M_vv + dt M_vθ Kᵀ, M_vθ; ·, ·, Q_θθ].
-  void covarianceStep(typename T_::DeltaCov& Q, const Vec3& k, const Mat3& RJr, S dt, S h) const {
+  template <bool kCombined>
+  void covarianceStep(typename T_::DeltaCov& Q, const Vec3& k, const Mat3& RJr, S dt, S h, S s_a, S s_g) const {
     const Mat3 Qvp = Q.template block<3, 3>(3, 0);
     const Mat3 Qvv = Q.template block<3, 3>(3, 3);
     const Eigen::Matrix<S, 6, 3> Qt = Q.template block<6, 3>(0, 6);  // (Q_pθ; Q_vθ)
@@ -296,32 +330,72 @@ class Imu {
     Mat3 Q_pp = Mpp + dt * Mpv + h * MtKt.template topRows<3>();
     Mat3 Q_pv = Mpv + dt * MtKt.template topRows<3>();
     Mat3 Q_vv = Mvv + dt * MtKt.template bottomRows<3>();
-    Q_pp.diagonal().array() += S(0.5) * h * dt * va;
-    Q_pv.diagonal().array() += h * va;
-    Q_vv.diagonal().array() += dt * va;
+    S n_pp = S(0.5) * h * dt * va, n_pv = h * va, n_vv = dt * va, n_tt = dt * vg;  // the noise terms
+    if constexpr (kCombined) {
+      n_pp += h * h * s_a;
+      n_pv += h * dt * s_a;
+      n_vv += dt * dt * s_a;
+      n_tt += dt * dt * s_g;
+    }
+    Q_pp.diagonal().array() += n_pp;
+    Q_pv.diagonal().array() += n_pv;
+    Q_vv.diagonal().array() += n_vv;
     Q.template block<3, 3>(0, 0) = Q_pp;
     Q.template block<3, 3>(0, 3) = Q_pv;
     Q.template block<3, 3>(3, 3) = Q_vv;
     Q.template block<6, 3>(0, 6) = Mt;
-    Q.template block<3, 3>(6, 6) = Qtt + (dt * vg) * RJr.lazyProduct(RJr.transpose());
+    Q.template block<3, 3>(6, 6) = Qtt + n_tt * RJr.lazyProduct(RJr.transpose());
     Q.template block<3, 3>(3, 0) = Q_pv.transpose();
     Q.template block<3, 6>(6, 0) = Mt.transpose();
   }
 
-  /// J_Δ_c ← J_Δ_Δ J_Δ_c + B J_v_c in the start frame; rows (p, v, θ) × cols (b_a, b_g), J_θ,b_a ≡ 0.
-  void calibJacobianStep(typename T_::CalibJac& J, const Vec3& k, const Mat3& R, const Mat3& RJr, S dt, S h) const {
+  /// Q ← Q + A C Fᵀ + F Cᵀ Aᵀ and C ← A C + F Σ_c in the start frame (step()'s combined form), with
+  /// M = A C per 3×3 block as J_Δ_c's update (C_θ,b_a ≡ 0 as J's), Z_a = M_•a Xᵀ, Z_g = M_•g Yᵀ:
+  /// M Fᵀ = [−½dt² Z_a, −dt Z_a, −dt Z_g] by column blocks; only the upper block triangle is summed.
+  void crossStep(typename T_::DeltaCov& Q, typename T_::CalibJac& C, const Vec3& k, const Mat3& X, const Mat3& Y,
+                 S dt, S h, S s_a, S s_g) const {
+    const Mat3 KCtg = -skewTimes(k, C.template block<3, 3>(6, 3));
+    Eigen::Matrix<S, 6, 3> Ma;  // (M_pa; M_va)
+    Ma.template topRows<3>() = C.template block<3, 3>(0, 0) + dt * C.template block<3, 3>(3, 0);
+    Ma.template bottomRows<3>() = C.template block<3, 3>(3, 0);
+    Eigen::Matrix<S, 9, 3> Mg;  // (M_pg; M_vg; M_θg)
+    Mg.template topRows<3>() = C.template block<3, 3>(0, 3) + dt * C.template block<3, 3>(3, 3) + h * KCtg;
+    Mg.template middleRows<3>(3) = C.template block<3, 3>(3, 3) + dt * KCtg;
+    Mg.template bottomRows<3>() = C.template block<3, 3>(6, 3);
+    const Eigen::Matrix<S, 6, 3> Za = Ma.lazyProduct(X.transpose());
+    const Eigen::Matrix<S, 9, 3> Zg = Mg.lazyProduct(Y.transpose());
+    const auto Za_p = Za.template topRows<3>(), Za_v = Za.template bottomRows<3>();
+    Q.template block<3, 3>(0, 0) -= h * (Za_p + Za_p.transpose());
+    Q.template block<3, 3>(0, 3) -= dt * Za_p + h * Za_v.transpose();
+    Q.template block<6, 3>(0, 6) -= dt * Zg.template topRows<6>();
+    Q.template block<3, 3>(3, 3) -= dt * (Za_v + Za_v.transpose());
+    Q.template block<3, 3>(6, 6) -= dt * (Zg.template bottomRows<3>() + Zg.template bottomRows<3>().transpose());
+    Q.template block<3, 3>(3, 0) = Q.template block<3, 3>(0, 3).transpose();
+    Q.template block<3, 6>(6, 0) = Q.template block<6, 3>(0, 6).transpose();
+    C.template block<3, 3>(0, 0) = Ma.template topRows<3>() - (h * s_a) * X;
+    C.template block<3, 3>(3, 0) = Ma.template bottomRows<3>() - (dt * s_a) * X;
+    C.template block<3, 3>(0, 3) = Mg.template topRows<3>();
+    C.template block<3, 3>(3, 3) = Mg.template middleRows<3>(3);
+    C.template block<3, 3>(6, 3) = Mg.template bottomRows<3>() - (dt * s_g) * Y;
+  }
+
+  /// J_Δ_c ← J_Δ_Δ J_Δ_c + F in the start frame; rows (p, v, θ) × cols (b_a, b_g), J_θ,b_a ≡ 0.
+  void calibJacobianStep(typename T_::CalibJac& J, const Vec3& k, const Mat3& X, const Mat3& Y, S dt, S h) const {
     const Mat3 KJtg = -skewTimes(k, J.template block<3, 3>(6, 3));
-    const Mat3 RRbs = mounted_ ? Mat3(R * params_.R_b_s) : R;
-    const Mat3 GRbs = mounted_ ? Mat3(RJr * params_.R_b_s) : RJr;
-    J.template block<3, 3>(0, 0) += dt * J.template block<3, 3>(3, 0) - h * RRbs;
+    J.template block<3, 3>(0, 0) += dt * J.template block<3, 3>(3, 0) - h * X;
     J.template block<3, 3>(0, 3) += dt * J.template block<3, 3>(3, 3) + h * KJtg;
-    J.template block<3, 3>(3, 0) -= dt * RRbs;
+    J.template block<3, 3>(3, 0) -= dt * X;
     J.template block<3, 3>(3, 3) += dt * KJtg;
-    J.template block<3, 3>(6, 3) -= dt * GRbs;
+    J.template block<3, 3>(6, 3) -= dt * Y;
   }
 
   ImuParams<S> params_;
   bool mounted_;  // R_b_s ≠ I
 };
+
+/// The combined form (motion_model.hpp): Δ, Q_Δ and J_Δ_c as Imu's, and the biases' walk inside the
+/// buffer, so that the factor whitens by the 15×15 covariance of (Δ, b_j − b_i).
+template <class S>
+using ImuCombined = Combined<Imu<S>>;
 
 }  // namespace wolfpack::motion
