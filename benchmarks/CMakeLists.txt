@@ -7,8 +7,9 @@ function(wolfpack_add_benchmark name)
   wolfpack_warnings(${name})
 endfunction()
 wolfpack_add_benchmark(lie_bench lie_bench.cpp)
-# Three TUs (motion_bench.hpp says why), registered in this order.
-wolfpack_add_benchmark(motion_bench motion_bench_imu.cpp motion_bench_odom.cpp motion_bench_factor.cpp)
+# Four TUs (motion_bench.hpp says why), registered in this order.
+wolfpack_add_benchmark(motion_bench motion_bench_imu.cpp motion_bench_odom.cpp motion_bench_factor.cpp
+                       motion_bench_combined.cpp)
 # The whole Problem: IMU + absolute pose on the Ceres back-end; it shares tests/problem/imu_pose.hpp's
 # simulation and tests/support's counting allocator with the tests.
 if(TARGET wolfpack::ceres AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/problem_bench.cpp)

@@ -16,16 +16,21 @@
 // Every stream, factor and query also prints "flop": the scalar arithmetic of one sample (one
 // call), counted by running the same code on bench::Counted (flop_count.hpp), and "flop/s" at the
 // measured time — the distance to the machine's limit (this VM exposes no hardware counters).
-// Factor ("factor/imu/…"): one MotionFactor<Imu<double>>::residual, with all four Jacobians or none.
+// Factor ("factor/imu/…"): one MotionFactor<Imu<double>>::residual, with all four Jacobians or none;
+// "factor/imu_combined/…" the same for ImuCombined (15×15 whitening); "stream/imu/combined/…" its stream.
 // Queries ("query/imu/…"): x_i ⊞ Δ̄ (state(x)) and the buffered-time query state(x, t, out) (binary
 // search in a full buffer, then ⊞).
-// This header is what the three TUs share (the streams, the IMU as configured, the flop count, the
-// stream loop); motion_bench_imu.cpp, _odom.cpp and _factor.cpp compile side by side, where the one
-// TU they were was the Release tree's longest compile and all of the -march=native build's wall time.
+// This header is what the four TUs share (the streams, the IMU as configured, the flop count, the
+// stream loop, the IMU factor's loop); motion_bench_imu.cpp, _odom.cpp, _factor.cpp and _combined.cpp
+// compile side by side, where the one TU they were was the Release tree's longest compile and all of
+// the -march=native build's wall time. The combined form (motion::ImuCombined) has a TU of its own:
+// beside the plain IMU's benchmarks it changed GCC's inlining of those (measured: the plain factor
+// 290 → 363 ns, the plain stream 150 → 169 ns, with the plain code unchanged).
 #pragma once
 
 #include <wolfpack/io/noise.hpp>
 #include <wolfpack/motion/models/imu.hpp>
+#include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
 
 #include "flop_count.hpp"
@@ -172,6 +177,96 @@ void runModelStream(benchmark::State& state, Make make, const Stream<Data>& stre
                     const typename M<double>::Calib& calib) {
   runStream<Pre<M, double, kTrack>>(state, make(double{}), stream, calib,
                                     flopsPerSample<M, kTrack>(make(Counted{}), stream, calib.template cast<Counted>()));
+}
+
+/// The IMU without its fused steps: the pre-integrator falls back to referenceStep (dense products).
+template <class S>
+struct ImuGeneric : motion::Imu<S> {
+  using motion::Imu<S>::Imu;
+  template <class... A>
+  void step(A&&...) const = delete;
+  template <class... A>
+  void stepCombined(A&&...) const = delete;
+};
+
+// --- the IMU factor (motion_bench_factor.cpp; the combined form's in motion_bench_combined.cpp) ---
+
+using ImuPre = Pre<motion::Imu, double, Track::kAll>;
+
+/// A full buffer (kCapacity samples, 5 s) of the IMU stream, for model M (Imu or ImuCombined).
+template <template <class> class M = motion::Imu>
+const Pre<M, double, Track::kAll>& fullImuBuffer() {
+  static const auto pre = [] {
+    auto p = std::make_unique<Pre<M, double, Track::kAll>>(M<double>(imuModel<double>()));
+    p->reset(imuStream().t0, imuBias<double>());
+    for (std::size_t k = 0; k < kCapacity; ++k)
+      if (p->integrate(imuStream().samples[k].t, imuStream().samples[k].u) != motion::Status::kOk) std::abort();
+    return p;
+  }();
+  return *pre;
+}
+
+/// A ring of 16 inputs near the solution, so that nothing folds or caches (inline: the TUs share it).
+struct FactorInputs {
+  static constexpr int kN = 16;
+  motion::NavState<double> x_i[kN], x_j[kN];
+  Eigen::Matrix<double, 6, 1> b_i[kN], b_j[kN];
+  explicit FactorInputs(const ImuPre& pre = fullImuBuffer()) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-1, 1);
+    auto tangent = [&](double scale) {
+      Eigen::Matrix<double, 9, 1> t;
+      for (int k = 0; k < 9; ++k) t[k] = scale * u(rng);
+      return t;
+    };
+    for (int k = 0; k < kN; ++k) {
+      x_i[k] = motion::NavState<double>::identity().plus(tangent(1.0));
+      x_j[k] = pre.state(x_i[k]).plus(tangent(0.01));
+      b_i[k] = imuBias<double>() + 0.01 * tangent(1.0).head<6>();
+      b_j[k] = b_i[k] + 0.001 * tangent(1.0).head<6>();
+    }
+  }
+};
+
+/// One MotionFactor<M<double>>::residual per iteration, with all four Jacobians (kJac) or none.
+template <bool kJac, template <class> class M>
+void runImuFactor(benchmark::State& state) {
+  using F = motion::MotionFactor<M<double>>;
+  const auto& pre = fullImuBuffer<M>();
+  const F f(pre.model(), pre.result());
+  if (!f.valid()) {
+    state.SkipWithError("invalid factor");
+    return;
+  }
+  const FactorInputs in;  // a combined model's delta is the plain one's, bit for bit
+  typename F::J_res_state J_xi, J_xj;
+  typename F::J_res_calib J_ci, J_cj;
+  {  // the arithmetic of one call, on Counted
+    using FC = motion::MotionFactor<M<Counted>>;
+    const FC fc = f.cast(M<Counted>(imuModel<Counted>()));
+    typename FC::J_res_state Jc_xi, Jc_xj;
+    typename FC::J_res_calib Jc_ci, Jc_cj;
+    const auto xi = in.x_i[0].cast<Counted>(), xj = in.x_j[0].cast<Counted>();
+    const Eigen::Matrix<Counted, 6, 1> bi = in.b_i[0].cast<Counted>(), bj = in.b_j[0].cast<Counted>();
+    bench::flops() = 0;
+    if (kJac) benchmark::DoNotOptimize(fc.residual(xi, xj, bi, bj, &Jc_xi, &Jc_xj, &Jc_ci, &Jc_cj));
+    else benchmark::DoNotOptimize(fc.residual(xi, xj, bi, bj));
+  }
+  const double flop = double(bench::flops());
+  int i = 0;
+  for (auto _ : state) {
+    const int k = i++ & 15;
+    auto r = kJac ? f.residual(in.x_i[k], in.x_j[k], in.b_i[k], in.b_j[k], &J_xi, &J_xj, &J_ci, &J_cj)
+                  : f.residual(in.x_i[k], in.x_j[k], in.b_i[k], in.b_j[k]);
+    benchmark::DoNotOptimize(r);
+    if constexpr (kJac) {
+      benchmark::DoNotOptimize(J_xi);
+      benchmark::DoNotOptimize(J_xj);
+      benchmark::DoNotOptimize(J_ci);
+      benchmark::DoNotOptimize(J_cj);
+    }
+  }
+  reportFlops(state, flop, 1.0);
 }
 
 }  // namespace wolfpack::bench

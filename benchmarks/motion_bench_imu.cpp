@@ -24,13 +24,6 @@ const Stream<Eigen::Matrix<float, 6, 1>>& imuStreamFloat() {
   return s;
 }
 
-/// The IMU without its fused step(): the pre-integrator falls back to referenceStep (dense products).
-template <class S>
-struct ImuGeneric : motion::Imu<S> {
-  using motion::Imu<S>::Imu;
-  template <class... A>
-  void step(A&&...) const = delete;
-};
 static_assert(!motion::HasFusedStep<ImuGeneric<double>> && motion::HasFusedStep<motion::Imu<double>>);
 
 template <Track kTrack>

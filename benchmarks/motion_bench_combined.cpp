@@ -1,0 +1,45 @@
+// motion_bench (motion_bench.hpp): the combined form (motion::ImuCombined: the biases' walk inside the buffer,
+// the factor whitened by the 15×15 covariance of (Δ, b_j − b_i)) — its fused and generic streams and its factor.
+#include "motion_bench.hpp"
+
+#include <wolfpack/motion/models/imu.hpp>
+#include <wolfpack/motion/motion_model.hpp>
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace wolfpack;
+using namespace wolfpack::bench;
+using motion::Track;
+
+template <class S>
+using ImuGenericCombined = motion::Combined<ImuGeneric<S>>;
+static_assert(!motion::HasFusedCombinedStep<ImuGenericCombined<double>> &&
+              motion::HasFusedCombinedStep<motion::ImuCombined<double>>);
+
+void StreamImuCombined(benchmark::State& s) {
+  runModelStream<motion::ImuCombined, Track::kAll>(
+      s, [](auto x) { return motion::ImuCombined<decltype(x)>(imuModel<decltype(x)>()); }, imuStream(), imuBias<double>());
+}
+void StreamImuGenericCombined(benchmark::State& s) {
+  runModelStream<ImuGenericCombined, Track::kAll>(
+      s, [](auto x) { return ImuGenericCombined<decltype(x)>(ImuGeneric<decltype(x)>(imuModel<decltype(x)>().params())); },
+      imuStream(), imuBias<double>());
+}
+template <bool kJac>
+void FactorImuCombined(benchmark::State& state) {
+  runImuFactor<kJac, motion::ImuCombined>(state);
+}
+
+[[maybe_unused]] const bool registered = [] {
+  using benchmark::RegisterBenchmark;
+  const auto ms = benchmark::kMillisecond;
+  RegisterBenchmark("stream/imu/combined/double", StreamImuCombined)->Unit(ms);
+  RegisterBenchmark("stream/imu_generic/combined/double", StreamImuGenericCombined)->Unit(ms);
+  RegisterBenchmark("factor/imu_combined/J", FactorImuCombined<true>);
+  RegisterBenchmark("factor/imu_combined", FactorImuCombined<false>);
+  return true;
+}();
+
+}  // namespace
