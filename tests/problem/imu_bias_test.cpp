@@ -71,8 +71,12 @@ TEST_CASE("problem: IMU at rest + absolute pose tracks a known bias to within it
 // Issue 11: DualRateWindow deleted both IMU factors around a thinned keyframe; they are joined now.
 // Solving every second moves the bias estimate, so consecutive buffers were integrated with
 // different guesses c̄ and the join first moves the second one to the first's c̄ (to first order).
+// The IMU processor is the combined one (motion::ImuCombined, issue 13): its factors and their joins
+// carry the 15×15 covariance of (Δ, b_j − b_i) through the Problem. (The plain processor's join is
+// the same tree-manager code, tested with odometry in problem_test.cpp.)
 TEST_CASE("problem: a dual-rate window joins the IMU factors around a thinned keyframe") {
-  using DualRate = imupose::Estimator<DualRateWindow>;
+  using DualRate = imupose::Estimator<DualRateWindow, ImuCombinedProcessor>;
+  static_assert(motion::IsCombined<ImuCombinedProcessor::Model>);
   imupose::AtRest imu;
   auto p = imupose::params<DualRate>(0.5);
   p.manager.window = 12;
@@ -93,7 +97,7 @@ TEST_CASE("problem: a dual-rate window joins the IMU factors around a thinned ke
   }
   REQUIRE(est.tree().check().ok());
   CHECK(est.tree().numFrames() == 12);
-  using Motion = ImuProcessor::Factor;
+  using Motion = ImuCombinedProcessor::Factor;
   CHECK(est.manager().joined_total > 0);
   CHECK(est.manager().unjoined_total == 0);
   CHECK(est.tree().factors<Motion>().size() == 11);
@@ -109,8 +113,9 @@ TEST_CASE("problem: a dual-rate window joins the IMU factors around a thinned ke
     linked.emplace(m.t_origin.seconds(), m.t_end.seconds());
     if (m.calib != first_calib) ++calib_moves, first_calib = m.calib;
     // At the truth (at rest, the true bias at both ends) each factor, joined or not, is a draw of
-    // its own noise: its whitened squared residual is χ²(9) (the drift part is 0), below the
-    // 99.9 % quantile 27.9. A join that lost a covariance term or kept the wrong c̄ fails this.
+    // its own noise: with a constant bias its whitened squared residual is at most a χ²(9) draw
+    // (the joint covariance expects a walk the simulation does not make), below the 99.9 % quantile
+    // 27.9. A join that lost a covariance term or kept the wrong c̄ fails this.
     const double chi2 = f.factor.factor().residual(at_rest, at_rest, imu.bias, imu.bias).squaredNorm();
     INFO("factor " << m.t_origin.seconds() << " → " << m.t_end.seconds() << " s: χ² " << chi2);
     CHECK(chi2 < 27.9);

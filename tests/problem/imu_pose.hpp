@@ -18,8 +18,8 @@
 
 namespace wolfpack::test::imupose {
 
-template <class Manager = KeepAll>
-using Estimator = Problem<Space3d, Sensor<"imu", ImuSensor, ImuProcessor>,
+template <class Manager = KeepAll, class Processor = ImuProcessor>
+using Estimator = Problem<Space3d, Sensor<"imu", ImuSensor, Processor>,
                           Sensor<"pose", AbsoluteSensor, AbsolutePoseProcessor<Space3d>>, Manager, CeresBackend>;
 
 using Vector6d = Eigen::Matrix<double, 6, 1>;

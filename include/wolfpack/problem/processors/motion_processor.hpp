@@ -21,7 +21,9 @@
 //   * Params::hold: a sample's rate covers (t_k−1, t_k] (kBackward, the pre-integrator's convention:
 //     an IMU's sample) or (t_k, t_k+1] (kForward: a command held until the next one, MRCLAM's);
 //   * after a solve, a calibration that moved by more than Params::reintegration_threshold
-//     re-integrates the buffer (Preintegrator::updateCalibration).
+//     re-integrates the buffer (Preintegrator::updateCalibration);
+//   * a combined model (motion::Combined<M>, e.g. motion::ImuCombined): each factor whitens by the
+//     joint covariance of (Δ, c_j − c_i), the calibration's walk inside the interval included.
 //
 // Minimal use:
 //   using ImuProcessor = MotionProcessor<"imu_preintegrator", motion::Imu>;

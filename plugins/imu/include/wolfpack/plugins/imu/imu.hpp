@@ -3,7 +3,7 @@
 // What: ImuSensor has the bias (key::ImuBias, acc then gyro) as a dynamic parameter: one block
 // per keyframe, held by the IMU capture there and linked by the random-walk rows of the motion
 // factor (bias tracking). ImuProcessor is the core's MotionProcessor over motion::Imu: frames get
-// P, V, O.
+// P, V, O. ImuCombinedProcessor the same over motion::ImuCombined (the combined form).
 //
 // Minimal use:
 //   using Imu = Sensor<"imu", ImuSensor, ImuProcessor>;
@@ -21,5 +21,8 @@ struct ImuSensor {
 };
 
 using ImuProcessor = MotionProcessor<"imu_preintegrator", motion::Imu, 2048>;
+/// The combined form: each factor whitens by the 15×15 covariance of (Δ, b_j − b_i), which holds the
+/// biases' walk inside the interval (as GTSAM's CombinedImuFactor; motion/preintegrator.hpp).
+using ImuCombinedProcessor = MotionProcessor<"imu_preintegrator", motion::ImuCombined, 2048>;
 
 }  // namespace wolfpack
