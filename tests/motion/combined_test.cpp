@@ -3,7 +3,7 @@
 // split then join equals one buffer, and the combined factor is zero at ground truth, whitens by the
 // joint covariance, equals the plain factor when the cross covariance is zero, and has exact Jacobians.
 #include "motion/model_fixtures.hpp"
-#include "support/jacobian_check_autodiff.hpp"
+#include "motion/motion_factor_check.hpp"
 
 #include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
@@ -201,29 +201,10 @@ TEST_CASE("motion: combined imu factor whitens by the joint covariance, Jacobian
   const auto r_plain = plain.residual(x_i, x_j_off, c_i_off, c_j);
   CHECK((r.head<9>() - r_plain.head<9>()).norm() > 1e-3 * r.norm());  // Q_Δ differs too
 
-  Factor::J_res_state J_xi, J_xj;
-  Factor::J_res_calib J_ci, J_cj;
-  (void)factor.residual(x_i, x_j_off, c_i_off, c_j, &J_xi, &J_xj, &J_ci, &J_cj);
-  auto factorOn = [&](auto tag) {
+  checkMotionFactorJacobians(factor, [&](auto tag) {
     using T = typename decltype(tag)::type;
     return factor.cast(motion::ImuCombined<T>(motion::Imu<T>(model.params().template cast<T>())));
-  };
-  checkJacobianAll(J_xi, [&](const auto& x_) {
-    using T = ScalarOfArg<decltype(x_)>;
-    return factorOn(std::type_identity<T>{}).residual(x_, castLike(x_, x_j_off), castLike(x_, c_i_off), castLike(x_, c_j));
-  }, x_i, {1e-5, 1e-6});
-  checkJacobianAll(J_xj, [&](const auto& x_) {
-    using T = ScalarOfArg<decltype(x_)>;
-    return factorOn(std::type_identity<T>{}).residual(castLike(x_, x_i), x_, castLike(x_, c_i_off), castLike(x_, c_j));
-  }, x_j_off, {1e-5, 1e-6});
-  checkJacobianAll(J_ci, [&](const auto& c_) {
-    using T = ScalarOfArg<decltype(c_)>;
-    return factorOn(std::type_identity<T>{}).residual(castLike(c_, x_i), castLike(c_, x_j_off), c_, castLike(c_, c_j));
-  }, c_i_off, {1e-5, 1e-6});
-  checkJacobianAll(J_cj, [&](const auto& c_) {
-    using T = ScalarOfArg<decltype(c_)>;
-    return factorOn(std::type_identity<T>{}).residual(castLike(c_, x_i), castLike(c_, x_j_off), castLike(c_, c_i_off), c_);
-  }, c_j, {1e-5, 1e-6});
+  }, x_i, x_j_off, c_i_off, c_j);
 }
 
 TEST_CASE("motion: a combined motion without cross covariance whitens as the plain factor", "[motion][factor][combined]") {

@@ -1,7 +1,7 @@
 // The generic motion factor for every model: zero at ground truth, first-order correct off it, and
 // every Jacobian (states at both ends, calibration at both ends) against numeric and autodiff.
 #include "motion/model_fixtures.hpp"
-#include "support/jacobian_check_autodiff.hpp"
+#include "motion/motion_factor_check.hpp"
 
 #include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
@@ -43,31 +43,11 @@ TEMPLATE_LIST_TEST_CASE("motion: factor zero at ground truth, Jacobians exact", 
   typename Model::Calib c_j = c_i;
   if constexpr (Model::kCalibDim > 0) c_j += Model::Calib::Constant(0.003);
   const auto c_i_off = typename Model::Calib(c_i - 0.5 * (c_j - c_i));
-  (void)factor.residual(x_i, x_j_off, c_i_off, c_j, &J_xi, &J_xj, &J_ci, &J_cj);
-
   // The factor on another scalar, for autodiff: the same motion and model, cast.
-  auto factorOn = [&](auto tag) {
+  checkMotionFactorJacobians(factor, [&](auto tag) {
     using T = typename decltype(tag)::type;
     return factor.cast(Fx::template model<T>());
-  };
-  checkJacobianAll(J_xi, [&](const auto& x_) {
-    using T = ScalarOfArg<decltype(x_)>;
-    return factorOn(std::type_identity<T>{}).residual(x_, castLike(x_, x_j_off), castLike(x_, c_i_off), castLike(x_, c_j));
-  }, x_i, {1e-5, 1e-6});
-  checkJacobianAll(J_xj, [&](const auto& x_) {
-    using T = ScalarOfArg<decltype(x_)>;
-    return factorOn(std::type_identity<T>{}).residual(castLike(x_, x_i), x_, castLike(x_, c_i_off), castLike(x_, c_j));
-  }, x_j_off, {1e-5, 1e-6});
-  if constexpr (Model::kCalibDim > 0) {
-    checkJacobianAll(J_ci, [&](const auto& c_) {
-      using T = ScalarOfArg<decltype(c_)>;
-      return factorOn(std::type_identity<T>{}).residual(castLike(c_, x_i), castLike(c_, x_j_off), c_, castLike(c_, c_j));
-    }, c_i_off, {1e-5, 1e-6});
-    checkJacobianAll(J_cj, [&](const auto& c_) {
-      using T = ScalarOfArg<decltype(c_)>;
-      return factorOn(std::type_identity<T>{}).residual(castLike(c_, x_i), castLike(c_, x_j_off), castLike(c_, c_i_off), c_);
-    }, c_j, {1e-5, 1e-6});
-  }
+  }, x_i, x_j_off, c_i_off, c_j);
 }
 
 TEST_CASE("motion: factor refuses a singular covariance", "[motion][factor]") {
