@@ -9,7 +9,8 @@
 // A combined model's motion (Combined<M>: Σ = [Q_Δ, C; Cᵀ, Σ_c] jointly over (Δ, c_j − c_i)) is whitened
 // by Σ's own lower square root: with W = L⁻¹ (Q_Δ = L Lᵀ), V = W C, W_c = (Σ_c − Vᵀ V)^{-1/2} (lower)
 // and K = −W_c Vᵀ, the drift rows become K r_Δ + W_c (c_j − c_i) (their Jacobians K J_Δ + …): a 15×15
-// whitening for the IMU without forming it. For a plain motion C = 0, K = 0 and Σ_c = Q_c(T).
+// whitening for the IMU without forming it. A plain model's factor is its case C = 0 (no K is stored;
+// Σ_c = Q_c(T)), tested equal.
 //
 // Minimal use:
 //   motion::MotionFactor<motion::Imu<double>> f(pre.model(), pre.result());
