@@ -70,6 +70,26 @@ target_include_directories(wolfpack INTERFACE
 target_compile_features(wolfpack INTERFACE cxx_std_20)
 target_link_libraries(wolfpack INTERFACE Eigen3::Eigen)
 
+# --- wolfpack::motion: the motion models' double-precision code, compiled once ---
+# src/motion/ instantiates Imu<double>'s code and its factors (TUs split for speed: src/motion/README.md);
+# a target that links this library gets WOLFPACK_MOTION_PRECOMPILED (INTERFACE: not these TUs), under
+# which the model headers declare those instantiations extern, so no TU of its own compiles them again
+# (the motion core TU: 8.1 → 2.0 s of CPU). Header-only use (the firmware, anything that links only
+# wolfpack::wolfpack) instantiates them where used, as before.
+add_library(wolfpack_motion STATIC src/motion/imu_step.cpp src/motion/imu_step_combined.cpp src/motion/imu_queries.cpp
+                                   src/motion/imu_factor.cpp src/motion/imu_factor_combined.cpp)
+add_library(wolfpack::motion ALIAS wolfpack_motion)
+set_target_properties(wolfpack_motion PROPERTIES EXPORT_NAME motion POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(wolfpack_motion PUBLIC wolfpack)
+target_compile_definitions(wolfpack_motion INTERFACE WOLFPACK_MOTION_PRECOMPILED)
+if(PROJECT_IS_TOP_LEVEL)
+  target_compile_options(wolfpack_motion PRIVATE -Wall -Wextra -Wpedantic -Werror)
+endif()
+if(WOLFPACK_SANITIZE)  # as wolfpack::ceres below: instrumented like the tests that link it
+  target_compile_options(wolfpack_motion PRIVATE ${WOLFPACK_SANITIZE_FLAGS})
+  target_compile_definitions(wolfpack_motion PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+
 # --- wolfpack::json: params/ (nlohmann-json) ---
 find_package(nlohmann_json 3.11 QUIET)
 if(nlohmann_json_FOUND)
@@ -88,7 +108,7 @@ if(Ceres_FOUND)
   add_library(wolfpack_ceres STATIC src/solver/ceres/engine_core.cpp)
   add_library(wolfpack::ceres ALIAS wolfpack_ceres)
   set_target_properties(wolfpack_ceres PROPERTIES EXPORT_NAME ceres POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(wolfpack_ceres PUBLIC wolfpack Ceres::ceres)
+  target_link_libraries(wolfpack_ceres PUBLIC wolfpack wolfpack_motion Ceres::ceres)
   if(PROJECT_IS_TOP_LEVEL)
     target_compile_options(wolfpack_ceres PRIVATE -Wall -Wextra -Wpedantic -Werror)
   endif()
@@ -101,7 +121,7 @@ if(Ceres_FOUND)
 endif()
 
 # --- install + export ---
-set(_wolfpack_targets wolfpack)
+set(_wolfpack_targets wolfpack wolfpack_motion)
 if(TARGET wolfpack_json)
   list(APPEND _wolfpack_targets wolfpack_json)
 endif()

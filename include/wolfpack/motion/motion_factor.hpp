@@ -62,18 +62,7 @@ class MotionFactor {
   /// An empty factor (valid() false): a placeholder in fixed-capacity storage (solver/tiny/).
   MotionFactor() = default;
 
-  MotionFactor(const Model& model, const PreintegratedMotion<Model>& motion) : model_(model), motion_(motion) {
-    valid_ = sqrtInformation(motion.covariance, W_);
-    WJ_ = detail::mul(W_, motion.J_delta_calib);  // not W_ * …: a 9×9·9×6 GEMM (detail/fixed_size.hpp)
-    if constexpr (kCombined) {
-      const typename T_::CalibJac V = detail::mul(W_, motion.cross_covariance);
-      const CalibSqrtInfo schur = motion.calib_covariance - detail::mul(V.transpose(), V);
-      valid_ = sqrtInformation(schur, W_c_) && valid_;
-      K_ = -detail::mul(W_c_, V.transpose());
-    } else if constexpr (kDrift) {
-      valid_ = sqrtInformation(model.calibDriftCovariance(motion.duration()), W_c_) && valid_;
-    }
-  }
+  MotionFactor(const Model& model, const PreintegratedMotion<Model>& motion);
 
   /// The same factor on another scalar (e.g. ceres::Jet): the square-root informations are cast, not
   /// recomputed.
@@ -96,77 +85,7 @@ class MotionFactor {
 
   Residual residual(const State& x_i, const State& x_j, const Calib& c_i, const Calib& c_j,
                     J_res_state* J_r_xi = nullptr, J_res_state* J_r_xj = nullptr, J_res_calib* J_r_ci = nullptr,
-                    J_res_calib* J_r_cj = nullptr) const {
-    using Delta = typename Model::Delta;
-    using Rot = typename Delta::Rotation;
-    constexpr int kLin = Delta::kRotOffset, kRot = kDeltaDim - kLin;
-    constexpr bool kFused = HasFusedBetweenJacobians<Model>;
-    typename T_::J_delta_state J_e_xi, J_e_xj;  // expected delta w.r.t. the states (dense path only)
-    const S T = motion_.duration();
-    const Delta expected = model_.between(x_i, x_j, T, !kFused && J_r_xi ? &J_e_xi : nullptr,
-                                          !kFused && J_r_xj ? &J_e_xj : nullptr);
-    // A model without calibration (kCalibDim 0) skips every product with J_Δ_c: on a 0-column matrix
-    // Eigen offsets and dereferences a null data pointer, undefined behaviour (clang's UBSan traps).
-    Eigen::Matrix<S, kDeltaDim, 1> tau = Eigen::Matrix<S, kDeltaDim, 1>::Zero();
-    if constexpr (kCalibDim > 0) tau = motion_.J_delta_calib * (c_i - motion_.calib);
-    const Eigen::Matrix<S, kDeltaDim, 1> err = motion_.delta.plus(tau).minus(expected);
-
-    // The decoupled ⊕/⊖ Jacobians are diag(±I, J_rot) (pose_types.hpp): only their rotation blocks
-    // are formed, and W is lower triangular, so W·diag(±I, J_rot) = [±W_lin, (0; W_rr J_rot)].
-    const auto W_rr = W_.template bottomRightCorner<kRot, kRot>();
-    Residual r;
-    r.template head<kDeltaDim>() = lowerTimes(W_, err);
-    if (J_r_xi || J_r_xj) {
-      // G = W·J_err_expected,  J_err_expected = diag(−I, −Jl⁻¹(err_θ)).
-      typename T_::J_delta_delta G;
-      G.template leftCols<kLin>() = -W_.template leftCols<kLin>();
-      G.template topRightCorner<kLin, kRot>().setZero();
-      G.template bottomRightCorner<kRot, kRot>() = -W_rr.lazyProduct(Rot::ljacInv(err.template tail<kRot>()));
-      typename T_::J_delta_state G_J_i, G_J_j;
-      if constexpr (kFused) {
-        model_.betweenJacobiansTimes(x_i, x_j, T, expected, G, J_r_xi ? &G_J_i : nullptr, J_r_xj ? &G_J_j : nullptr);
-      } else {
-        if (J_r_xi) G_J_i = G.lazyProduct(J_e_xi);
-        if (J_r_xj) G_J_j = G.lazyProduct(J_e_xj);
-      }
-      if (J_r_xi) {
-        J_r_xi->template topRows<kDeltaDim>() = G_J_i;
-        if constexpr (kDrift) driftRows(*J_r_xi);
-      }
-      if (J_r_xj) {
-        J_r_xj->template topRows<kDeltaDim>() = G_J_j;
-        if constexpr (kDrift) driftRows(*J_r_xj);
-      }
-    }
-    if (kCalibDim > 0 && J_r_ci) {
-      // W·J_err_corrected·J_corrected_tau·J_Δ_c with J_err_corrected·J_corrected_tau = diag(I, H),
-      // H = Jr⁻¹(err_θ)·Jr(τ_θ):  = W J_Δ_c (precomputed) + (0; W_rr (H − I) J_Δ_c,θ).
-      typename Rot::Jacobian H_I = Rot::rjacInv(err.template tail<kRot>()) * Rot::rjac(tau.template tail<kRot>());
-      H_I.diagonal().array() -= S(1);
-      J_r_ci->template topRows<kDeltaDim>() = WJ_;
-      J_r_ci->template middleRows<kRot>(kLin) +=
-          W_rr.lazyProduct(H_I.lazyProduct(motion_.J_delta_calib.template bottomRows<kRot>()));
-    }
-    if constexpr (kDrift) {
-      r.template tail<kCalibDim>() = lowerTimes(W_c_, Calib(c_j - c_i));
-      if constexpr (kCombined) r.template tail<kCalibDim>() += K_.lazyProduct(r.template head<kDeltaDim>());
-      if (J_r_ci) {
-        if constexpr (kCombined) {
-          driftRows(*J_r_ci);
-          J_r_ci->template bottomRows<kCalibDim>() -= W_c_;
-        } else {
-          J_r_ci->template bottomRows<kCalibDim>() = -W_c_;
-        }
-      }
-      if (J_r_cj) {
-        J_r_cj->template topRows<kDeltaDim>().setZero();
-        J_r_cj->template bottomRows<kCalibDim>() = W_c_;
-      }
-    } else if (J_r_cj) {
-      J_r_cj->setZero();
-    }
-    return r;
-  }
+                    J_res_calib* J_r_cj = nullptr) const;
 
   /// The static-calibration form: r(x_i, x_j, c).
   Residual residual(const State& x_i, const State& x_j, const Calib& c, J_res_state* J_r_xi = nullptr,
@@ -218,5 +137,98 @@ class MotionFactor {
   [[no_unique_address]] CrossWeight K_ = CrossWeight::Zero();  // −W_c Vᵀ: the drift rows' share of r_Δ
   bool valid_ = false;
 };
+
+// The two entry points, defined outside the class: not inline, so that a TU that sees a model's
+// factor declared extern (the IMU's under WOLFPACK_MOTION_PRECOMPILED, models/imu.hpp) compiles neither.
+template <class Model>
+MotionFactor<Model>::MotionFactor(const Model& model, const PreintegratedMotion<Model>& motion)
+    : model_(model), motion_(motion) {
+  valid_ = sqrtInformation(motion.covariance, W_);
+  WJ_ = detail::mul(W_, motion.J_delta_calib);  // not W_ * …: a 9×9·9×6 GEMM (detail/fixed_size.hpp)
+  if constexpr (kCombined) {
+    const typename T_::CalibJac V = detail::mul(W_, motion.cross_covariance);
+    const CalibSqrtInfo schur = motion.calib_covariance - detail::mul(V.transpose(), V);
+    valid_ = sqrtInformation(schur, W_c_) && valid_;
+    K_ = -detail::mul(W_c_, V.transpose());
+  } else if constexpr (kDrift) {
+    valid_ = sqrtInformation(model.calibDriftCovariance(motion.duration()), W_c_) && valid_;
+  }
+}
+
+template <class Model>
+typename MotionFactor<Model>::Residual MotionFactor<Model>::residual(const State& x_i, const State& x_j,
+                                                                     const Calib& c_i, const Calib& c_j,
+                                                                     J_res_state* J_r_xi, J_res_state* J_r_xj,
+                                                                     J_res_calib* J_r_ci, J_res_calib* J_r_cj) const {
+  using Delta = typename Model::Delta;
+  using Rot = typename Delta::Rotation;
+  constexpr int kLin = Delta::kRotOffset, kRot = kDeltaDim - kLin;
+  constexpr bool kFused = HasFusedBetweenJacobians<Model>;
+  typename T_::J_delta_state J_e_xi, J_e_xj;  // expected delta w.r.t. the states (dense path only)
+  const S T = motion_.duration();
+  const Delta expected = model_.between(x_i, x_j, T, !kFused && J_r_xi ? &J_e_xi : nullptr,
+                                        !kFused && J_r_xj ? &J_e_xj : nullptr);
+  // A model without calibration (kCalibDim 0) skips every product with J_Δ_c: on a 0-column matrix
+  // Eigen offsets and dereferences a null data pointer, undefined behaviour (clang's UBSan traps).
+  Eigen::Matrix<S, kDeltaDim, 1> tau = Eigen::Matrix<S, kDeltaDim, 1>::Zero();
+  if constexpr (kCalibDim > 0) tau = motion_.J_delta_calib * (c_i - motion_.calib);
+  const Eigen::Matrix<S, kDeltaDim, 1> err = motion_.delta.plus(tau).minus(expected);
+
+  // The decoupled ⊕/⊖ Jacobians are diag(±I, J_rot) (pose_types.hpp): only their rotation blocks
+  // are formed, and W is lower triangular, so W·diag(±I, J_rot) = [±W_lin, (0; W_rr J_rot)].
+  const auto W_rr = W_.template bottomRightCorner<kRot, kRot>();
+  Residual r;
+  r.template head<kDeltaDim>() = lowerTimes(W_, err);
+  if (J_r_xi || J_r_xj) {
+    // G = W·J_err_expected,  J_err_expected = diag(−I, −Jl⁻¹(err_θ)).
+    typename T_::J_delta_delta G;
+    G.template leftCols<kLin>() = -W_.template leftCols<kLin>();
+    G.template topRightCorner<kLin, kRot>().setZero();
+    G.template bottomRightCorner<kRot, kRot>() = -W_rr.lazyProduct(Rot::ljacInv(err.template tail<kRot>()));
+    typename T_::J_delta_state G_J_i, G_J_j;
+    if constexpr (kFused) {
+      model_.betweenJacobiansTimes(x_i, x_j, T, expected, G, J_r_xi ? &G_J_i : nullptr, J_r_xj ? &G_J_j : nullptr);
+    } else {
+      if (J_r_xi) G_J_i = G.lazyProduct(J_e_xi);
+      if (J_r_xj) G_J_j = G.lazyProduct(J_e_xj);
+    }
+    if (J_r_xi) {
+      J_r_xi->template topRows<kDeltaDim>() = G_J_i;
+      if constexpr (kDrift) driftRows(*J_r_xi);
+    }
+    if (J_r_xj) {
+      J_r_xj->template topRows<kDeltaDim>() = G_J_j;
+      if constexpr (kDrift) driftRows(*J_r_xj);
+    }
+  }
+  if (kCalibDim > 0 && J_r_ci) {
+    // W·J_err_corrected·J_corrected_tau·J_Δ_c with J_err_corrected·J_corrected_tau = diag(I, H),
+    // H = Jr⁻¹(err_θ)·Jr(τ_θ):  = W J_Δ_c (precomputed) + (0; W_rr (H − I) J_Δ_c,θ).
+    typename Rot::Jacobian H_I = Rot::rjacInv(err.template tail<kRot>()) * Rot::rjac(tau.template tail<kRot>());
+    H_I.diagonal().array() -= S(1);
+    J_r_ci->template topRows<kDeltaDim>() = WJ_;
+    J_r_ci->template middleRows<kRot>(kLin) +=
+        W_rr.lazyProduct(H_I.lazyProduct(motion_.J_delta_calib.template bottomRows<kRot>()));
+  }
+  if constexpr (kDrift) {
+    r.template tail<kCalibDim>() = lowerTimes(W_c_, Calib(c_j - c_i));
+    if constexpr (kCombined) r.template tail<kCalibDim>() += K_.lazyProduct(r.template head<kDeltaDim>());
+    if (J_r_ci) {
+      if constexpr (kCombined) {
+        driftRows(*J_r_ci);
+        J_r_ci->template bottomRows<kCalibDim>() -= W_c_;
+      } else {
+        J_r_ci->template bottomRows<kCalibDim>() = -W_c_;
+      }
+    }
+    if (J_r_cj) {
+      J_r_cj->template topRows<kDeltaDim>().setZero();
+      J_r_cj->template bottomRows<kCalibDim>() = W_c_;
+    }
+  } else if (J_r_cj) {
+    J_r_cj->setZero();
+  }
+  return r;
+}
 
 }  // namespace wolfpack::motion

@@ -55,6 +55,14 @@ endforeach()
 target_sources(consumer PRIVATE plugins.cpp)
 message(STATUS "plugins: ${wolfpack_PLUGINS}")
 
+# wolfpack::motion is a compiled library (the motion models' double code): its archive is installed
+# and links, and linking it switches the model headers to its extern instantiations.
+if(NOT TARGET wolfpack::motion)
+  message(FATAL_ERROR "the installed wolfpack has no wolfpack::motion")
+endif()
+target_sources(consumer PRIVATE motion.cpp)
+target_link_libraries(consumer PRIVATE wolfpack::motion)
+
 # wolfpack::ceres is a compiled library: its archive is installed and links.
 if(TARGET wolfpack::ceres)
   target_sources(consumer PRIVATE ceres.cpp)

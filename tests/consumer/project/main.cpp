@@ -9,6 +9,7 @@
 
 std::size_t driveWithPlugins();  // plugins.cpp
 bool ceresLibraryWorks();         // ceres.cpp
+bool motionLibraryWorks();        // motion.cpp
 
 int main() {
   std::printf("consumer built against the installed wolfpack %s\n", WOLFPACK_CONSUMER_VERSION);
@@ -17,6 +18,8 @@ int main() {
   if (keyframes < 2) return 1;
   if (!ceresLibraryWorks()) return 1;
   std::printf("the installed wolfpack::ceres library links and runs\n");
+  if (!motionLibraryWorks()) return 1;
+  std::printf("the installed wolfpack::motion library links and runs\n");
 #ifdef WOLFPACK_CONSUMER_HAS_SO3
   using wolfpack::lie::SO3d;
   const SO3d::Tangent tau(0.1, -0.2, 0.3);

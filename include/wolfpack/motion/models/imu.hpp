@@ -144,35 +144,12 @@ class Imu {
 
   /// ⊞: x ∘ Δ plus gravity over T;  Jacobians as compose()'s (gravity is constant).
   State plus(const State& x, const Delta& D, S T, typename T_::J_state_state* J_x = nullptr,
-             typename T_::J_state_delta* J_D = nullptr) const {
-    return composeWithGravity(x, D, T, params_.gravity, J_x, J_D);
-  }
+             typename T_::J_state_delta* J_D = nullptr) const;
 
   /// ⊟: the delta that takes x_i to x_j over T:
   ///   (R_iᵀ(p_j − p_i − v_i T − ½gT²),  R_iᵀ(v_j − v_i − gT),  R_iᵀ R_j).
   Delta between(const State& x_i, const State& x_j, S T, typename T_::J_delta_state* J_i = nullptr,
-                typename T_::J_delta_state* J_j = nullptr) const {
-    const Mat3 Rt = x_i.R.rotation().transpose();
-    const Vec3 g = params_.gravity;
-    Delta D(Rt * (x_j.p() - x_i.p() - x_i.v() * T - S(0.5) * T * T * g), Rt * (x_j.v() - x_i.v() - g * T),
-            x_i.R.between(x_j.R));
-    if (J_i) {
-      J_i->setZero();
-      J_i->template block<3, 3>(0, 0) = -Rt;
-      J_i->template block<3, 3>(0, 3) = -T * Rt;
-      J_i->template block<3, 3>(0, 6) = lie::detail::skew(D.p());
-      J_i->template block<3, 3>(3, 3) = -Rt;
-      J_i->template block<3, 3>(3, 6) = lie::detail::skew(D.v());
-      J_i->template block<3, 3>(6, 6) = -D.R.rotation().transpose();
-    }
-    if (J_j) {
-      J_j->setZero();
-      J_j->template block<3, 3>(0, 0) = Rt;
-      J_j->template block<3, 3>(3, 3) = Rt;
-      J_j->template block<3, 3>(6, 6).setIdentity();
-    }
-    return D;
-  }
+                typename T_::J_delta_state* J_j = nullptr) const;
 
   /// G·J_i and G·J_j for D = between(x_i, x_j, T), per 3×3 column block of G = [G_p G_v G_θ]:
   ///   G J_i = [−G_p Rᵀ,  −T G_p Rᵀ − G_v Rᵀ,  G_p [Δp]× + G_v [Δv]× − G_θ ΔRᵀ],
@@ -180,24 +157,7 @@ class Imu {
   /// Five 9×3·3×3 products instead of two dense 9×9·9×9 ones (the motion factor's Jacobians).
   void betweenJacobiansTimes(const State& x_i, const State&, S T, const Delta& D,
                              const typename T_::J_delta_delta& G, typename T_::J_delta_state* G_J_i,
-                             typename T_::J_delta_state* G_J_j) const {
-    using Cols = Eigen::Matrix<S, 9, 3>;
-    const Mat3 Rt = x_i.R.rotation().transpose();
-    const auto G_p = G.template leftCols<3>(), G_v = G.template middleCols<3>(3), G_t = G.template rightCols<3>();
-    const Cols G_p_Rt = G_p.lazyProduct(Rt), G_v_Rt = G_v.lazyProduct(Rt);
-    if (G_J_i) {
-      G_J_i->template leftCols<3>() = -G_p_Rt;
-      G_J_i->template middleCols<3>(3) = -T * G_p_Rt - G_v_Rt;
-      G_J_i->template rightCols<3>() = G_p.lazyProduct(lie::detail::skew(Vec3(D.p()))) +
-                                       G_v.lazyProduct(lie::detail::skew(Vec3(D.v()))) -
-                                       G_t.lazyProduct(D.R.rotation().transpose());
-    }
-    if (G_J_j) {
-      G_J_j->template leftCols<3>() = G_p_Rt;
-      G_J_j->template middleCols<3>(3) = G_v_Rt;
-      G_J_j->template rightCols<3>() = G_t;
-    }
-  }
+                             typename T_::J_delta_state* G_J_j) const;
 
   /// The fused per-sample update: the generic pipeline's result (referenceStep), written per 3×3
   /// block, with the rotation part of Q_Δ and J_Δ_c kept in the delta's *start* frame: the left
@@ -210,18 +170,7 @@ class Imu {
   /// tangent (τ_θ = ΔRᵀ φ) when they are read. Only the upper block triangle of Q is computed, then
   /// mirrored; the rotation rows of J_Δ_c never depend on b_a (that block stays zero).
   void step(Delta& D, typename T_::DeltaCov* Q, typename T_::CalibJac* J, const Data& u, const Calib& c,
-            S dt) const {
-    Mat3 Jr, R;
-    Vec3 k;
-    const S h = advance(D, u, c, dt, (Q || J) ? &Jr : nullptr, R, k);
-    if (Q || J) {
-      const Mat3 RJr = D.R.rotation() * Jr;  // G / dt
-      if (Q) covarianceStep<false>(*Q, k, RJr, dt, h, S(0), S(0));
-      if (J)
-        calibJacobianStep(*J, k, mounted_ ? Mat3(R * params_.R_b_s) : R, mounted_ ? Mat3(RJr * params_.R_b_s) : RJr,
-                          dt, h);
-    }
-  }
+            S dt) const;
 
   /// step() with the biases' random walk inside the buffer (ImuCombined, preintegrator.hpp), C = Σ_Δb
   /// and Σ_c = Σ_bb so far: F = −[½dt² X, 0; dt X, 0; 0, dt Y], X = ΔR R_b_s, Y = G/dt R_b_s, and
@@ -229,31 +178,11 @@ class Imu {
   /// 0; ·, ·, s_g G Gᵀ] joins the noise terms, and A C Fᵀ + F Cᵀ Aᵀ is two 9×3·3×3 products
   /// (crossStep). A function of its own, so that step()'s code (and the firmware's flash) has none of it.
   void stepCombined(Delta& D, typename T_::DeltaCov& Q, typename T_::CalibJac& J, typename T_::CalibJac& C,
-                    typename T_::CalibCov& Sc, const Data& u, const Calib& c, S dt) const {
-    Mat3 Jr, R;
-    Vec3 k;
-    const S h = advance(D, u, c, dt, &Jr, R, k);
-    const Mat3 RJr = D.R.rotation() * Jr;
-    const Mat3 X = mounted_ ? Mat3(R * params_.R_b_s) : R;
-    const Mat3 Y = mounted_ ? Mat3(RJr * params_.R_b_s) : RJr;
-    const S s_a = Sc(0, 0), s_g = Sc(3, 3);
-    covarianceStep<true>(Q, k, RJr, dt, h, s_a, s_g);
-    crossStep(Q, C, k, X, Y, dt, h, s_a, s_g);
-    Sc.diagonal() += calibDriftCovariance(dt).diagonal();  // diagonal: isotropic walks
-    calibJacobianStep(J, k, X, Y, dt, h);
-  }
+                    typename T_::CalibCov& Sc, const Data& u, const Calib& c, S dt) const;
 
   /// Maps a Q_Δ and J_Δ_c (or Σ_Δc) kept by step() (rotation in the start frame) to the right tangent
   /// of D: T = diag(I, I, ΔRᵀ), Q ← T Q Tᵀ, J ← T J.
-  void fusedToRight(const Delta& D, typename T_::DeltaCov* Q, typename T_::CalibJac* J) const {
-    const Mat3 R = D.R.rotation();
-    if (Q) {
-      Q->template block<6, 3>(0, 6) = Q->template block<6, 3>(0, 6) * R;
-      Q->template block<3, 3>(6, 6) = R.transpose() * Q->template block<3, 3>(6, 6) * R;
-      Q->template block<3, 6>(6, 0) = Q->template block<6, 3>(0, 6).transpose();
-    }
-    if (J) J->template bottomRows<3>() = R.transpose() * J->template bottomRows<3>();
-  }
+  void fusedToRight(const Delta& D, typename T_::DeltaCov* Q, typename T_::CalibJac* J) const;
 
  private:
   /// Δ̄ ← Δ̄ ∘ δ for sample u: returns ½dt², with ΔR before the step (R), the acceleration in the
@@ -393,9 +322,143 @@ class Imu {
   bool mounted_;  // R_b_s ≠ I
 };
 
+// --- Imu<S>'s per-sample and factor entry points, defined outside the class: not inline, so that
+// a TU that sees them declared extern (WOLFPACK_MOTION_PRECOMPILED, below) compiles none of them. ---
+
+template <class S>
+NavState<S> Imu<S>::plus(const State& x, const Delta& D, S T, typename T_::J_state_state* J_x,
+                         typename T_::J_state_delta* J_D) const {
+  return composeWithGravity(x, D, T, params_.gravity, J_x, J_D);
+}
+
+template <class S>
+NavState<S> Imu<S>::between(const State& x_i, const State& x_j, S T, typename T_::J_delta_state* J_i,
+                            typename T_::J_delta_state* J_j) const {
+  const Mat3 Rt = x_i.R.rotation().transpose();
+  const Vec3 g = params_.gravity;
+  Delta D(Rt * (x_j.p() - x_i.p() - x_i.v() * T - S(0.5) * T * T * g), Rt * (x_j.v() - x_i.v() - g * T),
+          x_i.R.between(x_j.R));
+  if (J_i) {
+    J_i->setZero();
+    J_i->template block<3, 3>(0, 0) = -Rt;
+    J_i->template block<3, 3>(0, 3) = -T * Rt;
+    J_i->template block<3, 3>(0, 6) = lie::detail::skew(D.p());
+    J_i->template block<3, 3>(3, 3) = -Rt;
+    J_i->template block<3, 3>(3, 6) = lie::detail::skew(D.v());
+    J_i->template block<3, 3>(6, 6) = -D.R.rotation().transpose();
+  }
+  if (J_j) {
+    J_j->setZero();
+    J_j->template block<3, 3>(0, 0) = Rt;
+    J_j->template block<3, 3>(3, 3) = Rt;
+    J_j->template block<3, 3>(6, 6).setIdentity();
+  }
+  return D;
+}
+
+template <class S>
+void Imu<S>::betweenJacobiansTimes(const State& x_i, const State&, S T, const Delta& D,
+                                   const typename T_::J_delta_delta& G, typename T_::J_delta_state* G_J_i,
+                                   typename T_::J_delta_state* G_J_j) const {
+  using Cols = Eigen::Matrix<S, 9, 3>;
+  const Mat3 Rt = x_i.R.rotation().transpose();
+  const auto G_p = G.template leftCols<3>(), G_v = G.template middleCols<3>(3), G_t = G.template rightCols<3>();
+  const Cols G_p_Rt = G_p.lazyProduct(Rt), G_v_Rt = G_v.lazyProduct(Rt);
+  if (G_J_i) {
+    G_J_i->template leftCols<3>() = -G_p_Rt;
+    G_J_i->template middleCols<3>(3) = -T * G_p_Rt - G_v_Rt;
+    G_J_i->template rightCols<3>() = G_p.lazyProduct(lie::detail::skew(Vec3(D.p()))) +
+                                     G_v.lazyProduct(lie::detail::skew(Vec3(D.v()))) -
+                                     G_t.lazyProduct(D.R.rotation().transpose());
+  }
+  if (G_J_j) {
+    G_J_j->template leftCols<3>() = G_p_Rt;
+    G_J_j->template middleCols<3>(3) = G_v_Rt;
+    G_J_j->template rightCols<3>() = G_t;
+  }
+}
+
+template <class S>
+void Imu<S>::step(Delta& D, typename T_::DeltaCov* Q, typename T_::CalibJac* J, const Data& u, const Calib& c,
+                  S dt) const {
+  Mat3 Jr, R;
+  Vec3 k;
+  const S h = advance(D, u, c, dt, (Q || J) ? &Jr : nullptr, R, k);
+  if (Q || J) {
+    const Mat3 RJr = D.R.rotation() * Jr;  // G / dt
+    if (Q) covarianceStep<false>(*Q, k, RJr, dt, h, S(0), S(0));
+    if (J)
+      calibJacobianStep(*J, k, mounted_ ? Mat3(R * params_.R_b_s) : R, mounted_ ? Mat3(RJr * params_.R_b_s) : RJr,
+                        dt, h);
+  }
+}
+
+template <class S>
+void Imu<S>::stepCombined(Delta& D, typename T_::DeltaCov& Q, typename T_::CalibJac& J, typename T_::CalibJac& C,
+                          typename T_::CalibCov& Sc, const Data& u, const Calib& c, S dt) const {
+  Mat3 Jr, R;
+  Vec3 k;
+  const S h = advance(D, u, c, dt, &Jr, R, k);
+  const Mat3 RJr = D.R.rotation() * Jr;
+  const Mat3 X = mounted_ ? Mat3(R * params_.R_b_s) : R;
+  const Mat3 Y = mounted_ ? Mat3(RJr * params_.R_b_s) : RJr;
+  const S s_a = Sc(0, 0), s_g = Sc(3, 3);
+  covarianceStep<true>(Q, k, RJr, dt, h, s_a, s_g);
+  crossStep(Q, C, k, X, Y, dt, h, s_a, s_g);
+  Sc.diagonal() += calibDriftCovariance(dt).diagonal();  // diagonal: isotropic walks
+  calibJacobianStep(J, k, X, Y, dt, h);
+}
+
+template <class S>
+void Imu<S>::fusedToRight(const Delta& D, typename T_::DeltaCov* Q, typename T_::CalibJac* J) const {
+  const Mat3 R = D.R.rotation();
+  if (Q) {
+    Q->template block<6, 3>(0, 6) = Q->template block<6, 3>(0, 6) * R;
+    Q->template block<3, 3>(6, 6) = R.transpose() * Q->template block<3, 3>(6, 6) * R;
+    Q->template block<3, 6>(6, 0) = Q->template block<6, 3>(0, 6).transpose();
+  }
+  if (J) J->template bottomRows<3>() = R.transpose() * J->template bottomRows<3>();
+}
 /// The combined form (motion_model.hpp): Δ, Q_Δ and J_Δ_c as Imu's, and the biases' walk inside the
 /// buffer, so that the factor whitens by the 15×15 covariance of (Δ, b_j − b_i).
 template <class S>
 using ImuCombined = Combined<Imu<S>>;
 
 }  // namespace wolfpack::motion
+
+namespace wolfpack::motion::detail {
+using ImuD = Imu<double>;  // the names of wolfpack::motion's instantiations (below, src/motion/)
+using ImuDTypes = ModelTypes<Imu<double>>;
+}  // namespace wolfpack::motion::detail
+
+#ifdef WOLFPACK_MOTION_PRECOMPILED
+// Compiled once in wolfpack::motion (src/motion/), which defines the macro for what links it.
+#include <wolfpack/motion/motion_factor.hpp>
+
+namespace wolfpack::motion {
+// Imu<double>'s out-of-class members one by one, not the class: a class instantiated explicitly emits
+// every private helper too, and GCC then compiled step() slower (IMU stream 134 → 165 ns/sample).
+extern template void detail::ImuD::step(detail::ImuD::Delta&, detail::ImuDTypes::DeltaCov*,
+                                        detail::ImuDTypes::CalibJac*, const detail::ImuD::Data&,
+                                        const detail::ImuD::Calib&, double) const;
+extern template void detail::ImuD::stepCombined(detail::ImuD::Delta&, detail::ImuDTypes::DeltaCov&,
+                                                detail::ImuDTypes::CalibJac&, detail::ImuDTypes::CalibJac&,
+                                                detail::ImuDTypes::CalibCov&, const detail::ImuD::Data&,
+                                                const detail::ImuD::Calib&, double) const;
+extern template detail::ImuD::State detail::ImuD::plus(const detail::ImuD::State&, const detail::ImuD::Delta&, double,
+                                                       detail::ImuDTypes::J_state_state*,
+                                                       detail::ImuDTypes::J_state_delta*) const;
+extern template detail::ImuD::Delta detail::ImuD::between(const detail::ImuD::State&, const detail::ImuD::State&,
+                                                          double, detail::ImuDTypes::J_delta_state*,
+                                                          detail::ImuDTypes::J_delta_state*) const;
+extern template void detail::ImuD::betweenJacobiansTimes(const detail::ImuD::State&, const detail::ImuD::State&, double,
+                                                         const detail::ImuD::Delta&,
+                                                         const detail::ImuDTypes::J_delta_delta&,
+                                                         detail::ImuDTypes::J_delta_state*,
+                                                         detail::ImuDTypes::J_delta_state*) const;
+extern template void detail::ImuD::fusedToRight(const detail::ImuD::Delta&, detail::ImuDTypes::DeltaCov*,
+                                                detail::ImuDTypes::CalibJac*) const;
+extern template class MotionFactor<Imu<double>>;
+extern template class MotionFactor<ImuCombined<double>>;
+}  // namespace wolfpack::motion
+#endif
