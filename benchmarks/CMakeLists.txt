@@ -10,6 +10,10 @@ wolfpack_add_benchmark(lie_bench lie_bench.cpp)
 # Four TUs (motion_bench.hpp says why), registered in this order.
 wolfpack_add_benchmark(motion_bench motion_bench_imu.cpp motion_bench_odom.cpp motion_bench_factor.cpp
                        motion_bench_combined.cpp)
+# The IMU's benchmarks again, linking wolfpack::motion: a desktop TU's path, the model's code compiled
+# in the library and called from here (motion_bench is header-only, as the firmware compiles it).
+wolfpack_add_benchmark(motion_bench_linked motion_bench_imu.cpp motion_bench_factor.cpp motion_bench_combined.cpp)
+target_link_libraries(motion_bench_linked PRIVATE wolfpack::motion)
 # The whole Problem: IMU + absolute pose on the Ceres back-end; it shares tests/problem/imu_pose.hpp's
 # simulation and tests/support's counting allocator with the tests.
 if(TARGET wolfpack::ceres AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/problem_bench.cpp)
@@ -43,10 +47,12 @@ endif()
 # of compiling representative user TUs, measured one at a time with Ceres' hello world as yardstick.
 set(_ct ${CMAKE_CURRENT_SOURCE_DIR}/compile_time)
 add_library(compile_time_motion OBJECT EXCLUDE_FROM_ALL ${_ct}/motion_core.cpp)
-target_link_libraries(compile_time_motion PRIVATE wolfpack::wolfpack)
+target_link_libraries(compile_time_motion PRIVATE wolfpack::motion)
+add_library(compile_time_motion_header_only OBJECT EXCLUDE_FROM_ALL ${_ct}/motion_core_header_only.cpp)
+target_link_libraries(compile_time_motion_header_only PRIVATE wolfpack::wolfpack)
 add_library(compile_time_tree OBJECT EXCLUDE_FROM_ALL ${_ct}/tree_only.cpp)
 target_link_libraries(compile_time_tree PRIVATE wolfpack::plugin_odometry wolfpack::plugin_absolute)
-set(_ct_sources ${_ct}/motion_core.cpp ${_ct}/tree_only.cpp)
+set(_ct_sources ${_ct}/motion_core.cpp ${_ct}/motion_core_header_only.cpp ${_ct}/tree_only.cpp)
 if(TARGET wolfpack::ceres)
   add_library(compile_time_ceres_hello OBJECT EXCLUDE_FROM_ALL ${_ct}/ceres_hello.cpp)
   target_link_libraries(compile_time_ceres_hello PRIVATE Ceres::ceres)
@@ -58,7 +64,7 @@ endif()
 if(TARGET imu_gnss_estimator)
   list(APPEND _ct_sources ${PROJECT_SOURCE_DIR}/examples/imu_gnss/imu_gnss_estimator.cpp)
 endif()
-foreach(_t compile_time_motion compile_time_tree compile_time_ceres_hello)
+foreach(_t compile_time_motion compile_time_motion_header_only compile_time_tree compile_time_ceres_hello)
   if(TARGET ${_t})
     wolfpack_warnings(${_t})
   endif()

@@ -1,5 +1,6 @@
-// compile_time_bench: the motion core as firmware uses it — the IMU pre-integrator with covariance
-// and bias Jacobian, a state query and the motion factor's residual with its Jacobians.
+// compile_time_bench: the motion core — the IMU pre-integrator with covariance and bias Jacobian, a
+// state query and the motion factor's residual with its Jacobians — as a desktop user compiles it,
+// linking wolfpack::motion (the IMU's code compiled there); header-only: motion_core_header_only.cpp.
 #include <wolfpack/motion/models/imu.hpp>
 #include <wolfpack/motion/motion_factor.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
