@@ -74,7 +74,7 @@ target_link_libraries(wolfpack INTERFACE Eigen3::Eigen)
 # src/motion/ instantiates Imu<double>'s code and its factors (TUs split for speed: src/motion/README.md);
 # a target that links this library gets WOLFPACK_MOTION_PRECOMPILED (INTERFACE: not these TUs), under
 # which the model headers declare those instantiations extern, so no TU of its own compiles them again
-# (the motion core TU: 8.1 → 2.0 s of CPU). Header-only use (the firmware, anything that links only
+# (the motion core TU: 9.2 → 2.2 s of CPU). Header-only use (the firmware, anything that links only
 # wolfpack::wolfpack) instantiates them where used, as before.
 add_library(wolfpack_motion STATIC src/motion/imu_step.cpp src/motion/imu_step_combined.cpp src/motion/imu_queries.cpp
                                    src/motion/imu_factor.cpp src/motion/imu_factor_combined.cpp)
