@@ -3,16 +3,12 @@
 #include <wolfpack/motion/models/imu.hpp>
 
 namespace wolfpack::motion {
-template detail::ImuD::State detail::ImuD::plus(const detail::ImuD::State&, const detail::ImuD::Delta&, double,
-                                                detail::ImuDTypes::J_state_state*,
-                                                detail::ImuDTypes::J_state_delta*) const;
-template detail::ImuD::Delta detail::ImuD::between(const detail::ImuD::State&, const detail::ImuD::State&, double,
-                                                   detail::ImuDTypes::J_delta_state*,
-                                                   detail::ImuDTypes::J_delta_state*) const;
-template void detail::ImuD::betweenJacobiansTimes(const detail::ImuD::State&, const detail::ImuD::State&, double,
-                                                  const detail::ImuD::Delta&, const detail::ImuDTypes::J_delta_delta&,
-                                                  detail::ImuDTypes::J_delta_state*,
-                                                  detail::ImuDTypes::J_delta_state*) const;
-template void detail::ImuD::fusedToRight(const detail::ImuD::Delta&, detail::ImuDTypes::DeltaCov*,
-                                         detail::ImuDTypes::CalibJac*) const;
+template Imu<double>::State Imu<double>::plus(const State&, const Delta&, double, T_::J_state_state*,
+                                              T_::J_state_delta*) const;
+template Imu<double>::Delta Imu<double>::between(const State&, const State&, double, T_::J_delta_state*,
+                                                 T_::J_delta_state*) const;
+template void Imu<double>::betweenJacobiansTimes(const State&, const State&, double, const Delta&,
+                                                 const T_::J_delta_delta&, T_::J_delta_state*,
+                                                 T_::J_delta_state*) const;
+template void Imu<double>::fusedToRight(const Delta&, T_::DeltaCov*, T_::CalibJac*) const;
 }  // namespace wolfpack::motion

@@ -2,6 +2,5 @@
 #include <wolfpack/motion/models/imu.hpp>
 
 namespace wolfpack::motion {
-template void detail::ImuD::step(detail::ImuD::Delta&, detail::ImuDTypes::DeltaCov*, detail::ImuDTypes::CalibJac*,
-                                 const detail::ImuD::Data&, const detail::ImuD::Calib&, double) const;
+template void Imu<double>::step(Delta&, T_::DeltaCov*, T_::CalibJac*, const Data&, const Calib&, double) const;
 }  // namespace wolfpack::motion

@@ -2,8 +2,6 @@
 #include <wolfpack/motion/models/imu.hpp>
 
 namespace wolfpack::motion {
-template void detail::ImuD::stepCombined(detail::ImuD::Delta&, detail::ImuDTypes::DeltaCov&,
-                                         detail::ImuDTypes::CalibJac&, detail::ImuDTypes::CalibJac&,
-                                         detail::ImuDTypes::CalibCov&, const detail::ImuD::Data&,
-                                         const detail::ImuD::Calib&, double) const;
+template void Imu<double>::stepCombined(Delta&, T_::DeltaCov&, T_::CalibJac&, T_::CalibJac&, T_::CalibCov&, const Data&,
+                                        const Calib&, double) const;
 }  // namespace wolfpack::motion

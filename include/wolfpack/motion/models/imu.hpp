@@ -426,11 +426,6 @@ using ImuCombined = Combined<Imu<S>>;
 
 }  // namespace wolfpack::motion
 
-namespace wolfpack::motion::detail {
-using ImuD = Imu<double>;  // the names of wolfpack::motion's instantiations (below, src/motion/)
-using ImuDTypes = ModelTypes<Imu<double>>;
-}  // namespace wolfpack::motion::detail
-
 #ifdef WOLFPACK_MOTION_PRECOMPILED
 // Compiled once in wolfpack::motion (src/motion/), which defines the macro for what links it.
 #include <wolfpack/motion/motion_factor.hpp>
@@ -438,26 +433,17 @@ using ImuDTypes = ModelTypes<Imu<double>>;
 namespace wolfpack::motion {
 // Imu<double>'s out-of-class members one by one, not the class: a class instantiated explicitly emits
 // every private helper too, and GCC then compiled step() slower (IMU stream 134 → 165 ns/sample).
-extern template void detail::ImuD::step(detail::ImuD::Delta&, detail::ImuDTypes::DeltaCov*,
-                                        detail::ImuDTypes::CalibJac*, const detail::ImuD::Data&,
-                                        const detail::ImuD::Calib&, double) const;
-extern template void detail::ImuD::stepCombined(detail::ImuD::Delta&, detail::ImuDTypes::DeltaCov&,
-                                                detail::ImuDTypes::CalibJac&, detail::ImuDTypes::CalibJac&,
-                                                detail::ImuDTypes::CalibCov&, const detail::ImuD::Data&,
-                                                const detail::ImuD::Calib&, double) const;
-extern template detail::ImuD::State detail::ImuD::plus(const detail::ImuD::State&, const detail::ImuD::Delta&, double,
-                                                       detail::ImuDTypes::J_state_state*,
-                                                       detail::ImuDTypes::J_state_delta*) const;
-extern template detail::ImuD::Delta detail::ImuD::between(const detail::ImuD::State&, const detail::ImuD::State&,
-                                                          double, detail::ImuDTypes::J_delta_state*,
-                                                          detail::ImuDTypes::J_delta_state*) const;
-extern template void detail::ImuD::betweenJacobiansTimes(const detail::ImuD::State&, const detail::ImuD::State&, double,
-                                                         const detail::ImuD::Delta&,
-                                                         const detail::ImuDTypes::J_delta_delta&,
-                                                         detail::ImuDTypes::J_delta_state*,
-                                                         detail::ImuDTypes::J_delta_state*) const;
-extern template void detail::ImuD::fusedToRight(const detail::ImuD::Delta&, detail::ImuDTypes::DeltaCov*,
-                                                detail::ImuDTypes::CalibJac*) const;
+extern template void Imu<double>::step(Delta&, T_::DeltaCov*, T_::CalibJac*, const Data&, const Calib&, double) const;
+extern template void Imu<double>::stepCombined(Delta&, T_::DeltaCov&, T_::CalibJac&, T_::CalibJac&, T_::CalibCov&,
+                                               const Data&, const Calib&, double) const;
+extern template Imu<double>::State Imu<double>::plus(const State&, const Delta&, double, T_::J_state_state*,
+                                                     T_::J_state_delta*) const;
+extern template Imu<double>::Delta Imu<double>::between(const State&, const State&, double, T_::J_delta_state*,
+                                                        T_::J_delta_state*) const;
+extern template void Imu<double>::betweenJacobiansTimes(const State&, const State&, double, const Delta&,
+                                                        const T_::J_delta_delta&, T_::J_delta_state*,
+                                                        T_::J_delta_state*) const;
+extern template void Imu<double>::fusedToRight(const Delta&, T_::DeltaCov*, T_::CalibJac*) const;
 extern template class MotionFactor<Imu<double>>;
 extern template class MotionFactor<ImuCombined<double>>;
 }  // namespace wolfpack::motion
