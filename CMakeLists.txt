@@ -70,7 +70,7 @@ target_include_directories(wolfpack INTERFACE
 target_compile_features(wolfpack INTERFACE cxx_std_20)
 target_link_libraries(wolfpack INTERFACE Eigen3::Eigen)
 
-# --- wolfpack::motion: the motion models' double-precision code, compiled once ---
+# --- wolfpack::motion: the IMU model's double-precision code, compiled once ---
 # src/motion/ instantiates Imu<double>'s code and its factors (TUs split for speed: src/motion/README.md);
 # a target that links this library gets WOLFPACK_MOTION_PRECOMPILED (INTERFACE: not these TUs), under
 # which the model headers declare those instantiations extern, so no TU of its own compiles them again
