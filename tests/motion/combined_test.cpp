@@ -213,14 +213,10 @@ TEST_CASE("motion: a combined motion without cross covariance whitens as the pla
   const Model model = Fx::model<double>();
   const auto m = integrateAll<Plain>(model, imuSamples(100, 3), Fx::calib()).result();
   const Factor plain(model, m);
-  CombinedMotion mc;  // the same motion, with Σ_cc the walk over T and C = 0
-  mc.delta = m.delta;
-  mc.covariance = m.covariance;
-  mc.J_delta_calib = m.J_delta_calib;
-  mc.calib = m.calib;
-  mc.t_origin = m.t_origin;
-  mc.t_end = m.t_end;
+  // The same motion in the combined form (cast: C = 0), with Σ_cc the walk over T.
+  CombinedMotion mc = m.cast<motion::ImuCombined<double>>();
   mc.calib_covariance = model.calibDriftCovariance(m.duration());
+  REQUIRE(mc.cross_covariance.isZero(0));
   const motion::MotionFactor<motion::ImuCombined<double>> comb(model, mc);
   Rng rng(9);
   const auto x_i = Model::State::identity().plus(uniform<Model::State::Tangent>(rng, -1, 1));
