@@ -22,6 +22,7 @@
 #pragma once
 
 #include <wolfpack/solver/ceres/backend_params.hpp>
+#include <wolfpack/solver/solve_report.hpp>
 #include <wolfpack/tree/nodes.hpp>
 
 #include <Eigen/Core>
@@ -40,16 +41,6 @@ class Manifold;
 }  // namespace ceres
 
 namespace wolfpack {
-
-/// What one solve did.
-struct SolveReport {
-  bool solved = false;  // false: nothing to solve (no residual) or the solver failed
-  int iterations = 0;
-  double initial_cost = 0, final_cost = 0;
-  double seconds = 0;       // wall time of ceres::Solve
-  std::size_t blocks = 0, residuals = 0;
-  std::string brief;        // ceres::Solver::Summary::BriefReport()
-};
 
 namespace ceres_backend {
 
