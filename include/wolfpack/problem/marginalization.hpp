@@ -66,6 +66,20 @@ inline double lossWeight(const tree::Loss& loss, double s) {
   }
   return 1.0;
 }
+// ρ(s) itself (Ceres' definitions): a robust factor's cost is ½ ρ(‖r‖²).
+inline double lossValue(const tree::Loss& loss, double s) {
+  using K = tree::Loss::Kind;
+  const double a = loss.scale, b = a * a;
+  switch (loss.kind) {
+    case K::kNone: return s;
+    case K::kHuber: return s <= b ? s : 2.0 * a * std::sqrt(s) - b;
+    case K::kCauchy: return b * std::log1p(s / b);
+    case K::kSoftLOne: return 2.0 * b * (std::sqrt(1.0 + s / b) - 1.0);
+    case K::kArctan: return a * std::atan2(s, a);
+    case K::kTukey: return s <= b ? b / 3.0 * (1.0 - std::pow(1.0 - s / b, 3)) : b / 3.0;
+  }
+  return s;
+}
 
 // One linearized term: its residual and, per place, the block and the tangent Jacobian.
 struct LinearTerm {
@@ -84,13 +98,18 @@ bool linearizeTyped(const Node& n, LinearTerm& out, meta::TypeList<G...>) {
   if (!ok || !r.allFinite()) return false;
   out.r = r;
   out.serial.assign(n.serial.begin(), n.serial.end());
-  out.J.clear();
-  std::apply([&](const auto&... Jk) { (out.J.push_back(Jk), ...); }, J);
+  out.J.resize(sizeof...(G));  // assigned, not pushed: a reused term keeps its storage
+  std::apply([&](const auto&... Jk) {
+    std::size_t k = 0;
+    ((out.J[k++] = Jk), ...);
+  }, J);
   return true;
 }
 
+// The factor's whitened residual and tangent Jacobians at its blocks' values, weighted by √ρ′;
+// `squared_norm`, when given, receives ‖r‖² before the weight (the loss's argument).
 template <class Node>
-bool linearizeFactor(const Node& n, LinearTerm& out) {
+bool linearizeFactor(const Node& n, LinearTerm& out, double* squared_norm = nullptr) {
   using F = std::remove_cvref_t<decltype(n.factor)>;
   if constexpr (requires { F::kRunTimePlaces; }) {
     std::vector<const double*> x(n.data.begin(), n.data.end());
@@ -101,7 +120,9 @@ bool linearizeFactor(const Node& n, LinearTerm& out) {
   } else {
     if (!linearizeTyped<F>(n, out, typename F::Groups{})) return false;
   }
-  const double w = lossWeight(n.loss, out.r.squaredNorm());
+  const double s = out.r.squaredNorm();
+  if (squared_norm) *squared_norm = s;
+  const double w = lossWeight(n.loss, s);
   if (w != 1.0) {
     out.r *= w;
     for (auto& J : out.J) J *= w;
