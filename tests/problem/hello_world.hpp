@@ -18,12 +18,12 @@
 
 namespace wolfpack::test::hello {
 
-template <class Manager>
+template <class Manager, class Backend = CeresBackend>
 using EstimatorWith = Problem<Space2d,
                               Sensor<"odom", Odom2dSensor, Odom2dProcessor>,
                               Sensor<"rb", RangeBearingSensor, RangeBearingProcessor>,
                               Sensor<"fix", AbsoluteSensor, AbsolutePoseProcessor<Space2d>>,
-                              Manager, CeresBackend>;
+                              Manager, Backend>;
 using Estimator = EstimatorWith<KeepAll>;
 
 /// The simulated world: a robot driving a circle-ish path among point landmarks.

@@ -2,8 +2,9 @@
 // compile time around one WOLF tree, a tree manager and a solver back-end.
 //
 // What: the parts are Sensor<"name", SensorPolicy, Processors...> entries plus, optionally, one tree
-// manager (problem/tree_manager.hpp: KeepAll by default) and one back-end slot (e.g.
-// solver/ceres/backend.hpp's CeresBackend; none by default: the tree only). Composition<…> derives
+// manager (problem/tree_manager.hpp: KeepAll by default) and one back-end slot
+// (solver/ceres/backend.hpp's CeresBackend, solver/dense/dense_backend.hpp's DenseBackend; none by
+// default: the tree only). Composition<…> derives
 // and checks the frame keys, factor and landmark kinds (composition.hpp). At run time:
 //   * process<"name">(t, data...) calls each processor of that sensor (a fold: no virtual call);
 //   * the first datum of any sensor creates the first keyframe, with its state and prior from the
