@@ -1,10 +1,10 @@
-// The two back-ends on the same window (issue 11): EuRoC V1_01 (real IMU, the imu_gnss example's
-// default fixes, the rest prior) through a 10-keyframe marginalizing window, once with the Problem
-// on Ceres (imu_gnss::run) and once with solver/tiny/'s fixed-capacity window (imu_gnss::runTiny),
-// both configured from imu_gnss.json with the window set to 10.
+// The back-ends on the same window (issue 11): EuRoC V1_01 (real IMU, the imu_gnss example's
+// default fixes, the rest prior) through a 10-keyframe marginalizing window, with the Problem on
+// Ceres (imu_gnss::run), the same Problem on DenseBackend (imu_gnss::runDense) and solver/tiny/'s
+// fixed-capacity window (imu_gnss::runTiny), all configured from imu_gnss.json with the window set to 10.
 //   backends_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 // One iteration is the whole 145 s run: Time and CPU are the run's (the data read once, before).
-// Counters: solve_median_ms and solve_p99_ms, per keyframe (Ceres: the solve after each new keyframe;
+// Counters: solve_median_ms and solve_p99_ms, per keyframe (Ceres, dense: the solve after each new keyframe;
 // tiny: addFix, i.e. the keyframe, the marginalization and the solve); online_m, leaving_m and
 // heading_deg, the accuracy of that run, so that the speed is compared at equal accuracy.
 #include "../examples/common/data_dir.hpp"
@@ -44,7 +44,9 @@ const Loaded& eurocWindow10() {
   return loaded;
 }
 
-template <bool kTiny>
+enum class Backend { kCeres, kDense, kTiny };
+
+template <Backend kBackend>
 void WholeRun(benchmark::State& state) {
   const Loaded& data = eurocWindow10();
   if (!data.c) {
@@ -54,7 +56,9 @@ void WholeRun(benchmark::State& state) {
   const Case* c = &*data.c;
   ig::Report r;
   for (auto _ : state) {
-    r = kTiny ? ig::runTiny(c->inputs, c->params) : ig::run(c->inputs, c->params);
+    r = kBackend == Backend::kTiny    ? ig::runTiny(c->inputs, c->params)
+        : kBackend == Backend::kDense ? ig::runDense(c->inputs, c->params)
+                                      : ig::run(c->inputs, c->params);
     benchmark::DoNotOptimize(r.online.n);
   }
   if (r.failed_solves != 0) state.SkipWithError("a solve failed");
@@ -68,8 +72,9 @@ void WholeRun(benchmark::State& state) {
 
 [[maybe_unused]] const bool registered = [] {
   constexpr auto ms = benchmark::kMillisecond;
-  benchmark::RegisterBenchmark("euroc_v1_01/window10/ceres", WholeRun<false>)->Iterations(1)->Unit(ms);
-  benchmark::RegisterBenchmark("euroc_v1_01/window10/tiny", WholeRun<true>)->Iterations(1)->Unit(ms);
+  benchmark::RegisterBenchmark("euroc_v1_01/window10/ceres", WholeRun<Backend::kCeres>)->Iterations(1)->Unit(ms);
+  benchmark::RegisterBenchmark("euroc_v1_01/window10/dense", WholeRun<Backend::kDense>)->Iterations(1)->Unit(ms);
+  benchmark::RegisterBenchmark("euroc_v1_01/window10/tiny", WholeRun<Backend::kTiny>)->Iterations(1)->Unit(ms);
   return true;
 }();
 

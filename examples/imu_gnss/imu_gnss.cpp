@@ -22,8 +22,9 @@
 //   --nees                  after each solve, the newest keyframe's pose NEES against its covariance
 //   --rest on|off           a start at rest gives the first gyro bias prior (default on; none found:
 //                           the parameters' prior, said in the output)
-//   --backend ceres|tiny    the Problem with Ceres (default), or solver/tiny/'s fixed-capacity window
-//                           configured from the same parameters (window 10, lever arm fixed, clean data)
+//   --backend ceres|dense|tiny  the Problem with Ceres (default), the same Problem on solver/dense/'s
+//                           back-end, or solver/tiny/'s fixed-capacity window configured from the
+//                           same parameters (window 10, lever arm fixed, clean data)
 #include "imu_gnss.hpp"
 #include "rover.hpp"
 
@@ -108,7 +109,9 @@ Cli parse(int argc, char** argv) {
   }
   if (!c.init.empty() && c.init != "truth" && c.init != "json") usage("--init wants truth or json, got \"" + c.init + "\"");
   if (c.rest != "on" && c.rest != "off") usage("--rest wants on or off, got \"" + c.rest + "\"");
-  if (c.backend != "ceres" && c.backend != "tiny") usage("--backend wants ceres or tiny, got \"" + c.backend + "\"");
+  if (c.backend != "ceres" && c.backend != "dense" && c.backend != "tiny")
+    usage("--backend wants ceres, dense or tiny, got \"" + c.backend + "\"");
+  if (c.backend == "dense" && !c.out.empty()) usage("--out writes the Ceres estimator's tree and graph: use --backend ceres");
   if (!(c.synth.rate_hz > 0) || !(c.synth.sigma > 0)) usage("--rate and --sigma must be > 0");
   return c;
 }
@@ -233,7 +236,9 @@ int main(int argc, char** argv) try {
     for (const std::string& k : keys) named += (named.empty() ? "" : ", ") + k;
     std::printf("  IMU model: the data's figures%s%s\n", keys.empty() ? "" : ", from the parameters: ", named.c_str());
   }
-  const ig::Report r = cli.backend == "tiny" ? ig::runTiny(in, params, opt) : ig::run(in, params, opt);
+  const ig::Report r = cli.backend == "tiny"    ? ig::runTiny(in, params, opt)
+                       : cli.backend == "dense" ? ig::runDense(in, params, opt)
+                                                : ig::run(in, params, opt);
   if (show_progress) std::fprintf(stderr, "\r        \r");
   summary(in, r, cli);
   if (!in.fixes.empty() && r.fixes == 0) {  // e.g. µs stamps read as ns: a run of dead reckoning, not a result
