@@ -31,7 +31,7 @@ endif()
 # link: each of them compiles only the declarations of imu_gnss.hpp. imu_gnss_tiny.cpp runs the same
 # inputs through the fixed-capacity back-end (solver/tiny/).
 if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
-  add_library(imu_gnss_estimator STATIC imu_gnss/imu_gnss_estimator.cpp imu_gnss/imu_gnss_dense.cpp imu_gnss/imu_gnss_tiny.cpp)
+  add_library(imu_gnss_estimator STATIC imu_gnss/imu_gnss_estimator.cpp imu_gnss/imu_gnss_eigen.cpp imu_gnss/imu_gnss_tiny.cpp)
   target_link_libraries(imu_gnss_estimator PUBLIC wolfpack::ceres wolfpack::json wolfpack::plugin_imu wolfpack::plugin_gnss)
   wolfpack_warnings(imu_gnss_estimator)
   add_executable(imu_gnss imu_gnss/imu_gnss.cpp)

@@ -22,7 +22,7 @@
 //   --nees                  after each solve, the newest keyframe's pose NEES against its covariance
 //   --rest on|off           a start at rest gives the first gyro bias prior (default on; none found:
 //                           the parameters' prior, said in the output)
-//   --backend ceres|dense|tiny  the Problem with Ceres (default), the same Problem on solver/dense/'s
+//   --backend ceres|eigen|tiny  the Problem with Ceres (default), the same Problem on solver/eigen/'s
 //                           back-end, or solver/tiny/'s fixed-capacity window configured from the
 //                           same parameters (window 10, lever arm fixed, clean data)
 #include "imu_gnss.hpp"
@@ -109,9 +109,9 @@ Cli parse(int argc, char** argv) {
   }
   if (!c.init.empty() && c.init != "truth" && c.init != "json") usage("--init wants truth or json, got \"" + c.init + "\"");
   if (c.rest != "on" && c.rest != "off") usage("--rest wants on or off, got \"" + c.rest + "\"");
-  if (c.backend != "ceres" && c.backend != "dense" && c.backend != "tiny")
-    usage("--backend wants ceres, dense or tiny, got \"" + c.backend + "\"");
-  if (c.backend == "dense" && !c.out.empty()) usage("--out writes the Ceres estimator's tree and graph: use --backend ceres");
+  if (c.backend != "ceres" && c.backend != "eigen" && c.backend != "tiny")
+    usage("--backend wants ceres, eigen or tiny, got \"" + c.backend + "\"");
+  if (c.backend == "eigen" && !c.out.empty()) usage("--out writes the Ceres estimator's tree and graph: use --backend ceres");
   if (!(c.synth.rate_hz > 0) || !(c.synth.sigma > 0)) usage("--rate and --sigma must be > 0");
   return c;
 }
@@ -237,7 +237,7 @@ int main(int argc, char** argv) try {
     std::printf("  IMU model: the data's figures%s%s\n", keys.empty() ? "" : ", from the parameters: ", named.c_str());
   }
   const ig::Report r = cli.backend == "tiny"    ? ig::runTiny(in, params, opt)
-                       : cli.backend == "dense" ? ig::runDense(in, params, opt)
+                       : cli.backend == "eigen" ? ig::runEigen(in, params, opt)
                                                 : ig::run(in, params, opt);
   if (show_progress) std::fprintf(stderr, "\r        \r");
   summary(in, r, cli);

@@ -38,7 +38,7 @@
 #include <wolfpack/problem/problem.hpp>
 #include <wolfpack/problem/tree_manager.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
-#include <wolfpack/solver/dense/dense_backend.hpp>
+#include <wolfpack/solver/eigen/eigen_backend.hpp>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -58,9 +58,9 @@ namespace wolfpack::examples::imu_gnss {
 
 using Estimator = Problem<Space3d, Sensor<"imu", ImuSensor, ImuProcessor>, Sensor<"gnss", GnssSensor, GnssFixProcessor>,
                           SlidingWindow, CeresBackend>;
-/// The same estimator on the dense back-end (solver/dense/): runDense(), imu_gnss --backend dense.
-using DenseEstimator = Problem<Space3d, Sensor<"imu", ImuSensor, ImuProcessor>, Sensor<"gnss", GnssSensor, GnssFixProcessor>,
-                               SlidingWindow, DenseBackend>;
+/// The same estimator on the Eigen back-end (solver/eigen/): runEigen(), imu_gnss --backend eigen.
+using EigenEstimator = Problem<Space3d, Sensor<"imu", ImuSensor, ImuProcessor>, Sensor<"gnss", GnssSensor, GnssFixProcessor>,
+                               SlidingWindow, EigenBackend>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 
 struct ImuSample {
@@ -198,11 +198,11 @@ void initializeFromTruth(Estimator::Params& params, const io::EurocState& x);
 /// Every sample through the estimator in time order, one solve per new keyframe (see the top).
 Report run(const Inputs& in, Estimator::Params params, const RunOptions& opt = {});
 
-/// The same run with DenseEstimator (imu_gnss_dense.cpp): the Problem, its parameters and the data
-/// are the same; the solver's options are the Ceres back-end's that DenseBackend shares (iterations,
+/// The same run with EigenEstimator (imu_gnss_eigen.cpp): the Problem, its parameters and the data
+/// are the same; the solver's options are the Ceres back-end's that EigenBackend shares (iterations,
 /// tolerances, initial trust region). RunOptions::at_end is for the Ceres Estimator only
 /// (std::invalid_argument here).
-Report runDense(const Inputs& in, Estimator::Params params, const RunOptions& opt = {});
+Report runEigen(const Inputs& in, Estimator::Params params, const RunOptions& opt = {});
 
 /// The same inputs through the fixed-capacity back-end, solver::tiny::ImuFixWindow<double, 10>
 /// (imu_gnss_tiny.cpp), configured from the same parameters: the first frame's and the bias's priors,

@@ -1,6 +1,6 @@
 // examples/imu_gnss/imu_gnss_run.hpp — run()'s body as a template over the Problem type, so that
 // the same run compiles with each back-end in a TU of its own: imu_gnss_estimator.cpp (the
-// Estimator, CeresBackend) and imu_gnss_dense.cpp (DenseEstimator). Private to the example.
+// Estimator, CeresBackend) and imu_gnss_eigen.cpp (EigenEstimator). Private to the example.
 #pragma once
 
 #include "imu_gnss.hpp"

@@ -157,37 +157,37 @@ TEST_CASE("imu_gnss: EuRoC V1_01, window 10, the tiny back-end gives the Ceres b
   CHECK_THROWS_WITH(ig::runTiny(in, p), Catch::Contains("must be marginalized"));
 }
 
-// Issue 11: the same Problem on the dense back-end (solver/dense/), window 10: the same estimate as
+// Issue 11: the same Problem on the Eigen back-end (solver/eigen/), window 10: the same estimate as
 // on Ceres — clean, and with bad data and the lever arm estimated from 0 (what the tiny window
-// refuses: DenseBackend is a back-end of the Problem, so everything the Problem does, it does).
-TEST_CASE("imu_gnss: EuRoC V1_01, window 10, the dense back-end gives the Ceres back-end's estimate", "[example][imu_gnss][data]") {
+// refuses: EigenBackend is a back-end of the Problem, so everything the Problem does, it does).
+TEST_CASE("imu_gnss: EuRoC V1_01, window 10, the Eigen back-end gives the Ceres back-end's estimate", "[example][imu_gnss][data]") {
   const ig::Inputs in = eurocV101();
   ig::Estimator::Params p = defaults();
   p.manager.window = 10;
-  const ig::Report ceres = ig::run(in, p), dense = ig::runDense(in, p);
+  const ig::Report ceres = ig::run(in, p), eigen = ig::runEigen(in, p);
   INFO("ceres " << ceres.online.rmse() << " / " << ceres.at_exit.rmse() << " / " << ceres.online_yaw_deg.rmse()
-                << ", dense " << dense.online.rmse() << " / " << dense.at_exit.rmse() << " / " << dense.online_yaw_deg.rmse());
-  CHECK(dense.failed_solves == 0);
-  CHECK(dense.keyframes == ceres.keyframes);
-  CHECK(std::abs(dense.online.rmse() - ceres.online.rmse()) < 1e-4);          // measured 0.161119 / 0.161120 m
-  CHECK(std::abs(dense.at_exit.rmse() - ceres.at_exit.rmse()) < 1e-4);        // 0.0809656 / 0.0809654 m
-  CHECK(std::abs(dense.online_yaw_deg.rmse() - ceres.online_yaw_deg.rmse()) < 0.01);  // 1.45337 / 1.45336°
-  CHECK((dense.bias - ceres.bias).norm() < 1e-4);
+                << ", eigen " << eigen.online.rmse() << " / " << eigen.at_exit.rmse() << " / " << eigen.online_yaw_deg.rmse());
+  CHECK(eigen.failed_solves == 0);
+  CHECK(eigen.keyframes == ceres.keyframes);
+  CHECK(std::abs(eigen.online.rmse() - ceres.online.rmse()) < 1e-4);          // measured 0.161119 / 0.161120 m
+  CHECK(std::abs(eigen.at_exit.rmse() - ceres.at_exit.rmse()) < 1e-4);        // 0.0809656 / 0.0809654 m
+  CHECK(std::abs(eigen.online_yaw_deg.rmse() - ceres.online_yaw_deg.rmse()) < 0.01);  // 1.45337 / 1.45336°
+  CHECK((eigen.bias - ceres.bias).norm() < 1e-4);
 
   ig::Estimator::Params cal = ig::loadParams(WOLFPACK_EXAMPLES_DIR "/imu_gnss/imu_gnss_calibrate.json");
   cal.manager.window = 10;
   ig::RunOptions bad;
   bad.perturbation.bad_data = true;
-  const ig::Report ceres_cal = ig::run(in, cal, bad), dense_cal = ig::runDense(in, cal, bad);
-  INFO("lever arm: ceres " << ceres_cal.lever.transpose() << ", dense " << dense_cal.lever.transpose());
-  CHECK(dense_cal.failed_solves == 0);
-  CHECK(dense_cal.refused.imu == ceres_cal.refused.imu);
-  CHECK(dense_cal.refused.gnss == ceres_cal.refused.gnss);
-  CHECK((dense_cal.lever - ceres_cal.lever).norm() < 1e-3);
-  CHECK(std::abs(dense_cal.online.rmse() - ceres_cal.online.rmse()) < 1e-3);
+  const ig::Report ceres_cal = ig::run(in, cal, bad), eigen_cal = ig::runEigen(in, cal, bad);
+  INFO("lever arm: ceres " << ceres_cal.lever.transpose() << ", eigen " << eigen_cal.lever.transpose());
+  CHECK(eigen_cal.failed_solves == 0);
+  CHECK(eigen_cal.refused.imu == ceres_cal.refused.imu);
+  CHECK(eigen_cal.refused.gnss == ceres_cal.refused.gnss);
+  CHECK((eigen_cal.lever - ceres_cal.lever).norm() < 1e-3);
+  CHECK(std::abs(eigen_cal.online.rmse() - ceres_cal.online.rmse()) < 1e-3);
   ig::RunOptions at_end;
   at_end.at_end = [](const ig::Estimator&) {};
-  CHECK_THROWS_WITH(ig::runDense(in, p, at_end), Catch::Contains("at_end takes the Ceres Estimator only"));
+  CHECK_THROWS_WITH(ig::runEigen(in, p, at_end), Catch::Contains("at_end takes the Ceres Estimator only"));
 }
 
 TEST_CASE("imu_gnss: EuRoC V1_01 through a 20 s outage, with bad data counted", "[example][imu_gnss][data]") {

@@ -3,7 +3,7 @@
 //
 // What: the parts are Sensor<"name", SensorPolicy, Processors...> entries plus, optionally, one tree
 // manager (problem/tree_manager.hpp: KeepAll by default) and one back-end slot
-// (solver/ceres/backend.hpp's CeresBackend, solver/dense/dense_backend.hpp's DenseBackend; none by
+// (solver/ceres/backend.hpp's CeresBackend, solver/eigen/eigen_backend.hpp's EigenBackend; none by
 // default: the tree only). Composition<…> derives
 // and checks the frame keys, factor and landmark kinds (composition.hpp). At run time:
 //   * process<"name">(t, data...) calls each processor of that sensor (a fold: no virtual call);

@@ -48,7 +48,7 @@
 //   <manager> SlidingWindow  {"window", "oldest": "fix" | "prior" | "marginalize", "prior_sigma", "remove_orphan_landmarks"}
 //             DualRateWindow the same and {"recent", "rate"}
 //   <backend> CeresBackend   its own reader, solver/ceres/backend_params_json.hpp (keys listed there);
-//             DenseBackend   solver/dense/dense_backend_json.hpp
+//             EigenBackend   solver/eigen/eigen_backend_json.hpp
 // The rules (units, ranges) are those written next to each field in its struct; docs/json.md has a
 // whole file.
 //
@@ -518,8 +518,8 @@ typename ProblemT::Params readProblemParams(params::Reader& root) {
   if constexpr (!std::is_empty_v<typename ProblemT::BackendSlot::Params>) {
     static_assert(params::detail::HasReadParams<typename ProblemT::BackendSlot::Params>,
                   "wolfpack::readProblemParams: the back-end's parameters have no JSON reader in this TU; for "
-                  "CeresBackend include <wolfpack/solver/ceres/backend_params_json.hpp>, for DenseBackend "
-                  "<wolfpack/solver/dense/dense_backend_json.hpp>");
+                  "CeresBackend include <wolfpack/solver/ceres/backend_params_json.hpp>, for EigenBackend "
+                  "<wolfpack/solver/eigen/eigen_backend_json.hpp>");
     p.backend = root.optional("solver", p.backend);
   }
   if (detail::json::present(root, "map")) {

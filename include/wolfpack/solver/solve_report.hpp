@@ -1,5 +1,5 @@
 // wolfpack/solver/solve_report.hpp — what one solve of a back-end did, whichever back-end it was
-// (CeresBackend, DenseBackend): Problem::solve() returns it.
+// (CeresBackend, EigenBackend): Problem::solve() returns it.
 #pragma once
 
 #include <cstddef>

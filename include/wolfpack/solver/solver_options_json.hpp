@@ -1,5 +1,5 @@
 // wolfpack/solver/solver_options_json.hpp — the options every back-end of the Problem shares, from
-// JSON: one reader, one set of bounds, used by CeresBackend's and DenseBackend's readers.
+// JSON: one reader, one set of bounds, used by CeresBackend's and EigenBackend's readers.
 //
 // Keys: max_iterations [1, 10⁶], function_tolerance, gradient_tolerance, parameter_tolerance (each
 // in [0, 0.1]), initial_trust_region_radius [10⁻⁴, 10¹⁶]; all optional (the defaults are p's).

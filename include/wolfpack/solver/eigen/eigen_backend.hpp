@@ -1,23 +1,24 @@
-// wolfpack/solver/dense/dense_backend.hpp — a back-end of the Problem without Ceres: Levenberg–
-// Marquardt on the dense normal equations of the tree's active blocks, for small windows.
+// wolfpack/solver/eigen/eigen_backend.hpp — a back-end of the Problem without Ceres: Levenberg–
+// Marquardt on the normal equations of the tree's active blocks, for sliding windows.
 //
-// What: DenseBackend fills a Problem's back-end slot as CeresBackend does (Problem<…, DenseBackend>;
+// What: EigenBackend fills a Problem's back-end slot as CeresBackend does (Problem<…, EigenBackend>;
 // the Problem's code does not change). Each solve() linearizes every factor of the tree at its
 // blocks' values — the factors' analytic Jacobians, whitened, a robust loss as the IRLS weight √ρ′
 // (the linearization marginalization uses, problem/marginalization.hpp) — and every active block's
-// prior, forms H = Σ JᵀJ and g = Σ Jᵀr over the tangents of the non-fixed blocks, and iterates
+// prior, forms H = Σ JᵀJ and g = Σ Jᵀr over the tangents of the non-fixed blocks (columns in time
+// order, H stored and factored within its envelope: a motion chain is a band), and iterates
 // Levenberg–Marquardt as Ceres' trust region does: (H + diag(H)/radius) δ = −g, the same gain ratio,
 // radius update and three convergence tests, so the two back-ends stop at the same optimum. The
 // blocks step in place by ⊞: there is no mirror, the tree's values are the solver's, and its change
 // log is drained at each solve. covariance() inverts the H of the solution (one block, or several
 // with their cross terms).
 //
-// Why: a window of a few hundred tangent dimensions solves faster by one dense Cholesky than
-// through Ceres' fixed cost per Solve (backends_bench), and a Problem built with it compiles and
-// links without Ceres.
+// Why: a sliding window is a band in time, which a Cholesky within the envelope solves without
+// Ceres' fixed cost per Solve (imu_gnss on EuRoC: 1.9× faster at 10 and at 60 keyframes), and a
+// Problem built with it compiles and links without Ceres.
 //
-// Minimal use (Dense = Problem<Space2d, Sensor<…>…, SlidingWindow, DenseBackend>):
-//   Dense est(params);
+// Minimal use (OnEigen = Problem<Space2d, Sensor<…>…, SlidingWindow, EigenBackend>):
+//   OnEigen est(params);
 //   feed(est);  // the data, through est.process<"name">(t, data)
 //   const SolveReport r = est.solve();
 //   Eigen::MatrixXd P;  // the joint covariance of `blocks` (tree::BlockRef), cross terms included
@@ -28,7 +29,8 @@
 // undone before the next.
 //
 // WARNING
-//  * O(n³) per iteration in the tangent dimension n: pose graphs and maps belong to CeresBackend.
+//  * No fill-reducing ordering: a structure that is not a chain in time (a pose graph with loops, a
+//    map seen from everywhere) fills H's envelope, O(n³) at worst: those belong to CeresBackend.
 //  * No solver thread: Problem::startSolve()/poll() do not exist with it (a compile error).
 //  * Robust losses are IRLS weights, not Ceres' second-order correction: with an outlier inside a
 //    loss's curved part the two back-ends may stop a little apart.
@@ -57,7 +59,7 @@
 #include <vector>
 
 namespace wolfpack {
-namespace dense_backend {
+namespace eigen_backend {
 
 /// The solver's options; their names and meaning are CeresBackend's (solver/ceres/backend_params.hpp).
 struct Params {
@@ -70,77 +72,101 @@ struct Params {
 
 namespace detail {
 
-using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// The lower Cholesky factor of a symmetric positive definite A, in place, by rows within A's
-// envelope: row i of L starts where row i of A does (first[i], its first non-zero), so a motion
-// chain ordered by time (banded) costs O(n·b²) and a few dense last rows (calibration, landmarks:
-// an arrow) O(n²) each; no fill outside the envelope. Rows are contiguous (row-major). False when
-// a pivot is not positive.
-inline bool choleskyInPlace(RowMatrix& A, std::vector<Eigen::Index>& first) {
-  const Eigen::Index n = A.rows();
-  first.resize(static_cast<std::size_t>(n));
-  for (Eigen::Index i = 0; i < n; ++i) {
-    Eigen::Index f = 0;
-    while (f < i && A(i, f) == 0.0) ++f;
-    first[static_cast<std::size_t>(i)] = f;
+// The lower triangle of a symmetric matrix within its envelope ("skyline"), by rows: row i holds
+// columns first[i]..i, contiguous. The envelope is the factors' structure (Engine::collectBlocks);
+// its Cholesky factor has the same one (no fill outside it), so a motion chain ordered by time
+// (banded, bandwidth b) costs O(n·b²) and a few dense last rows (calibration, landmarks: an arrow)
+// O(n²) each, in storage and time.
+struct Skyline {
+  std::vector<Eigen::Index> first;  // per row: its first stored column
+  std::vector<std::size_t> start;   // per row: where it starts in v
+  std::vector<double> v;
+  Eigen::Index size() const { return static_cast<Eigen::Index>(first.size()); }
+  /// The envelope from each row's first column; every value zero.
+  void shape(std::vector<Eigen::Index> first_column) {
+    first = std::move(first_column);
+    start.resize(first.size());
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < first.size(); ++i) start[i] = n, n += i - static_cast<std::size_t>(first[i]) + 1;
+    v.assign(n, 0.0);
   }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::Index fi = first[static_cast<std::size_t>(i)];
+  double* row(Eigen::Index i) { return v.data() + start[static_cast<std::size_t>(i)]; }  // at column first[i]
+  const double* row(Eigen::Index i) const { return v.data() + start[static_cast<std::size_t>(i)]; }
+  Eigen::Index firstOf(Eigen::Index i) const { return first[static_cast<std::size_t>(i)]; }
+  double& operator()(Eigen::Index i, Eigen::Index j) { return row(i)[j - firstOf(i)]; }  // first[i] ≤ j ≤ i
+  double operator()(Eigen::Index i, Eigen::Index j) const { return row(i)[j - firstOf(i)]; }
+};
+
+// L with L Lᵀ = A, in place, by rows within A's envelope. False when a pivot is not positive.
+inline bool choleskyInPlace(Skyline& A) {
+  using Seg = Eigen::Map<const Eigen::VectorXd>;
+  for (Eigen::Index i = 0; i < A.size(); ++i) {
+    const Eigen::Index fi = A.firstOf(i);
+    double* Li = A.row(i);
     for (Eigen::Index j = fi; j <= i; ++j) {
-      const Eigen::Index s = std::max(fi, first[static_cast<std::size_t>(j)]);
-      const double v = A(i, j) - A.row(i).segment(s, j - s).dot(A.row(j).segment(s, j - s));
+      const Eigen::Index fj = A.firstOf(j), s = std::max(fi, fj);
+      const double* Lj = A.row(j);
+      const double v = Li[j - fi] - Seg(Li + (s - fi), j - s).dot(Seg(Lj + (s - fj), j - s));
       if (j < i) {
-        A(i, j) = v / A(j, j);
+        Li[j - fi] = v / Lj[j - fj];
       } else {
         if (!(v > 0.0) || !std::isfinite(v)) return false;
-        A(i, i) = std::sqrt(v);
+        Li[i - fi] = std::sqrt(v);
       }
     }
   }
   return true;
 }
-// B ← A⁻¹ B for A = L Lᵀ (L and its envelope from choleskyInPlace).
+// B ← A⁻¹ B for A = L Lᵀ (L from choleskyInPlace).
 template <class Rhs>
-void choleskySolveInPlace(const RowMatrix& L, const std::vector<Eigen::Index>& first, Rhs& B) {
-  const Eigen::Index n = L.rows();
+void choleskySolveInPlace(const Skyline& L, Rhs& B) {
+  const Eigen::Index n = L.size();
   for (Eigen::Index i = 0; i < n; ++i) {  // L Y = B
-    const Eigen::Index f = first[static_cast<std::size_t>(i)];
-    for (Eigen::Index k = f; k < i; ++k) B.row(i) -= L(i, k) * B.row(k);
-    B.row(i) /= L(i, i);
+    const double* Li = L.row(i);
+    const Eigen::Index f = L.firstOf(i);
+    for (Eigen::Index k = f; k < i; ++k) B.row(i) -= Li[k - f] * B.row(k);
+    B.row(i) /= Li[i - f];
   }
   for (Eigen::Index i = n - 1; i >= 0; --i) {  // Lᵀ X = Y, by the rows of L
-    B.row(i) /= L(i, i);
-    const Eigen::Index f = first[static_cast<std::size_t>(i)];
-    for (Eigen::Index k = f; k < i; ++k) B.row(k) -= L(i, k) * B.row(i);
+    const double* Li = L.row(i);
+    const Eigen::Index f = L.firstOf(i);
+    B.row(i) /= Li[i - f];
+    for (Eigen::Index k = f; k < i; ++k) B.row(k) -= Li[k - f] * B.row(i);
   }
 }
 
 // The normal equations at one point: ½ Σ ρ(‖r‖²) and H, g over the columns.
 struct Normal {
-  RowMatrix H;  // its lower triangle
+  Skyline H;  // its lower triangle, within the factors' envelope
   Eigen::VectorXd g;
   double cost = 0;
   std::size_t residuals = 0;  // terms: factors and block priors
-  void reset(Eigen::Index n) {
-    H.setZero(n, n);
-    g.setZero(n);
+  void reset(const Skyline& shape) {
+    if (H.first != shape.first) H = shape;
+    std::fill(H.v.begin(), H.v.end(), 0.0);
+    g.setZero(shape.size());
     cost = 0;
     residuals = 0;
   }
-  // A term whose place p sits at column column[p] (−1: a fixed block, a constant). Only H's lower
-  // triangle is formed (and read: choleskyInPlace): half the products.
+  // A term whose place p sits at column column[p] (−1: a fixed block, a constant): JₚᵀJ_q into the
+  // lower triangle only (half the products), a diagonal block's lower half.
   void add(const wolfpack::detail::LinearTerm& t, std::span<const int> column, std::span<const int> tangent) {
     for (std::size_t p = 0; p < column.size(); ++p) {
       if (column[p] < 0) continue;
       g.segment(column[p], tangent[p]).noalias() += t.J[p].transpose().lazyProduct(t.r);
       for (std::size_t q = 0; q < column.size(); ++q) {
         if (column[q] < 0 || column[q] > column[p]) continue;
-        H.block(column[p], column[q], tangent[p], tangent[q]).noalias() += t.J[p].transpose().lazyProduct(t.J[q]);
+        for (int a = 0; a < tangent[p]; ++a) {
+          const Eigen::Index i = column[p] + a;
+          const int cols = column[q] == column[p] ? a + 1 : tangent[q];
+          Eigen::Map<Eigen::RowVectorXd>(&H(i, column[q]), cols).noalias() +=
+              t.J[p].col(a).transpose().lazyProduct(t.J[q].leftCols(cols));
+        }
       }
     }
     ++residuals;  // residual blocks, as Ceres counts them
   }
+  double diagonal(Eigen::Index i) const { return H(i, i); }
 };
 
 /// Ceres' Levenberg–Marquardt (trust_region_minimizer.cc, levenberg_marquardt_strategy.cc) on a
@@ -153,7 +179,7 @@ SolveReport levenbergMarquardt(Model& model, const Params& p, Normal& at) {
   auto finish = [&](bool ok, const char* why) {
     report.solved = ok;
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    report.brief = std::string("dense LM: ") + why + ", " + std::to_string(report.iterations) + " iterations, cost " +
+    report.brief = std::string("Eigen LM: ") + why + ", " + std::to_string(report.iterations) + " iterations, cost " +
                    std::to_string(report.initial_cost) + " -> " + std::to_string(report.final_cost);
     return report;
   };
@@ -165,19 +191,18 @@ SolveReport levenbergMarquardt(Model& model, const Params& p, Normal& at) {
   if (n == 0) return finish(true, "every block is fixed");
   double radius = p.initial_trust_region_radius, decrease_factor = 2.0;
   Normal trial;
-  RowMatrix A;
-  std::vector<Eigen::Index> first;
+  Skyline A;
   Eigen::VectorXd delta(n), A0(n);
   while (report.iterations < p.max_iterations) {
     if (at.g.lpNorm<Eigen::Infinity>() <= p.gradient_tolerance) return finish(true, "gradient tolerance reached");
     ++report.iterations;
     A = at.H;
-    for (Eigen::Index i = 0; i < n; ++i) A0(i) = std::clamp(at.H(i, i), 1e-6, 1e32);  // Ceres' LM diagonal
+    for (Eigen::Index i = 0; i < n; ++i) A0(i) = std::clamp(at.diagonal(i), 1e-6, 1e32);  // Ceres' LM diagonal
     for (Eigen::Index i = 0; i < n; ++i) A(i, i) += A0(i) / radius;
     bool stepped = false;
-    if (choleskyInPlace(A, first)) {
+    if (choleskyInPlace(A)) {
       delta = -at.g;
-      choleskySolveInPlace(A, first, delta);
+      choleskySolveInPlace(A, delta);
       // −(gᵀδ + ½ δᵀHδ), with (H + D/radius) δ = −g: no product with H (only its lower triangle is formed).
       double damping = 0;
       for (Eigen::Index i = 0; i < n; ++i) damping += (A0(i) / radius) * delta(i) * delta(i);
@@ -213,7 +238,7 @@ SolveReport levenbergMarquardt(Model& model, const Params& p, Normal& at) {
 template <class TreeT>
 class Engine {
  public:
-  using Params = dense_backend::Params;
+  using Params = eigen_backend::Params;
 
   explicit Engine(const Params& p) : params_(p) {}
   const Params& params() const { return params_; }
@@ -250,18 +275,17 @@ class Engine {
       if (it == index_.end() || std::find(which.begin(), which.end(), it->second) != which.end()) return false;
       which.push_back(it->second);
     }
-    detail::RowMatrix L = at_.H;
-    std::vector<Eigen::Index> first;
-    if (L.rows() > 0 && !detail::choleskyInPlace(L, first)) return false;
+    detail::Skyline L = at_.H;
+    if (L.size() > 0 && !detail::choleskyInPlace(L)) return false;
     int rows = 0;
     for (std::size_t w : which) rows += blocks_[w].tangent;
-    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(L.rows(), rows);
+    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(L.size(), rows);
     int r = 0;
     for (std::size_t w : which) {
       for (int i = 0; i < blocks_[w].tangent && blocks_[w].column >= 0; ++i) E(blocks_[w].column + i, r + i) = 1.0;
       r += blocks_[w].tangent;
     }
-    if (L.rows() > 0) detail::choleskySolveInPlace(L, first, E);  // H⁻¹ E
+    if (L.size() > 0) detail::choleskySolveInPlace(L, E);  // H⁻¹ E
     Eigen::MatrixXd P = Eigen::MatrixXd::Zero(rows, rows);
     r = 0;
     for (std::size_t w : which) {
@@ -330,7 +354,22 @@ class Engine {
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) { return blocks_[a].order < blocks_[c].order; });
     for (std::size_t i : order)
       if (blocks_[i].column == kUnplaced) blocks_[i].column = columns, columns += blocks_[i].tangent;
-    columns_ = columns;
+    // H's envelope: each row of a block starts at the leftmost column of a block it shares a factor with.
+    std::vector<Eigen::Index> first(static_cast<std::size_t>(columns));
+    for (Eigen::Index i = 0; i < columns; ++i) first[static_cast<std::size_t>(i)] = i;
+    forEachFactor(tree, [&](const auto& n) {
+      int leftmost = columns;
+      for (std::size_t p = 0; p < n.serial.size(); ++p)
+        if (const int c = blocks_[index_.at(n.serial[p])].column; c >= 0) leftmost = std::min(leftmost, c);
+      for (std::size_t p = 0; p < n.serial.size(); ++p) {
+        const Block& b = blocks_[index_.at(n.serial[p])];
+        for (int a = 0; b.column >= 0 && a < b.tangent; ++a) {
+          Eigen::Index& f = first[static_cast<std::size_t>(b.column + a)];
+          f = std::min<Eigen::Index>(f, leftmost);
+        }
+      }
+    });
+    shape_.shape(std::move(first));
     start_.clear();
     for (const Block& b : blocks_)
       if (b.column >= 0) start_.insert(start_.end(), b.data, b.data + b.ambient);
@@ -352,7 +391,7 @@ class Engine {
     std::vector<int> column, tangent;
 
     bool linearize(detail::Normal& out) {
-      out.reset(e.columns_);
+      out.reset(e.shape_);
       wolfpack::detail::LinearTerm t;
       bool ok = true;
       forEachFactor(tree, [&](const auto& n) {
@@ -422,18 +461,18 @@ class Engine {
   std::unordered_map<std::uint64_t, std::size_t> index_;  // block serial → blocks_
   std::vector<double> start_;                             // the non-fixed blocks' values at the solve's start
   detail::Normal at_;                                     // the normal equations at the solution
-  Eigen::Index columns_ = 0;                              // Σ tangent of the non-fixed blocks
+  detail::Skyline shape_;                                 // H's envelope, from the factors' places
   SolveReport last_report_;
 };
 
-}  // namespace dense_backend
+}  // namespace eigen_backend
 
-/// The Problem's back-end slot for the dense solver.
-struct DenseBackend {
+/// The Problem's back-end slot on Eigen alone.
+struct EigenBackend {
   static constexpr bool kIsBackend = true;
-  using Params = dense_backend::Params;
+  using Params = eigen_backend::Params;
   template <class TreeT>
-  using Engine = dense_backend::Engine<TreeT>;
+  using Engine = eigen_backend::Engine<TreeT>;
 };
 
 }  // namespace wolfpack

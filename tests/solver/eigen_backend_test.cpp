@@ -1,11 +1,11 @@
-// tests/solver/dense_backend_test.cpp — DenseBackend (solver/dense/) against CeresBackend: the same
+// tests/solver/eigen_backend_test.cpp — EigenBackend (solver/eigen/) against CeresBackend: the same
 // Problem type with either back-end, fed the same data, must stop at the same optimum with the same
 // covariances — with all its data, with a marginalizing window (the run-time-sized prior), with
 // robust pose fixes and an outlier; and a solve that cannot start must leave the tree as it was.
 #include "../problem/hello_world.hpp"
 
-#include <wolfpack/solver/dense/dense_backend.hpp>
-#include <wolfpack/solver/dense/dense_backend_json.hpp>
+#include <wolfpack/solver/eigen/eigen_backend.hpp>
+#include <wolfpack/solver/eigen/eigen_backend_json.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -23,7 +23,7 @@ namespace hello = wolfpack::test::hello;
 namespace {
 
 using Ceres = hello::EstimatorWith<SlidingWindow, CeresBackend>;
-using Dense = hello::EstimatorWith<SlidingWindow, DenseBackend>;
+using OnEigen = hello::EstimatorWith<SlidingWindow, EigenBackend>;
 
 TimeStamp at(double s) { return TimeStamp::fromSeconds(s); }
 
@@ -71,7 +71,7 @@ void drive(E& est, const Setup& s, double seconds) {
 }
 
 // Every keyframe and landmark of both trees, the same to `tol`.
-void requireSameEstimate(Ceres& c, Dense& d, double tol) {
+void requireSameEstimate(Ceres& c, OnEigen& d, double tol) {
   REQUIRE(c.tree().trajectory().size() == d.tree().trajectory().size());
   auto ic = c.tree().trajectory().begin();
   for (const auto& [ns, h] : d.tree().trajectory()) {
@@ -110,10 +110,10 @@ Eigen::MatrixXd jointCovariance(E& est) {
 
 }  // namespace
 
-TEST_CASE("dense back-end: the hello world's optimum and joint covariance are the Ceres back-end's", "[solver][dense]") {
+TEST_CASE("Eigen back-end: the hello world's optimum and joint covariance are the Ceres back-end's", "[solver][eigen]") {
   const Setup s{};
   Ceres c(paramsFor<Ceres>(s));
-  Dense d(paramsFor<Dense>(s));
+  OnEigen d(paramsFor<OnEigen>(s));
   drive(c, s, 20.0);
   drive(d, s, 20.0);
   const SolveReport rc = c.solve(), rd = d.solve();
@@ -133,20 +133,20 @@ TEST_CASE("dense back-end: the hello world's optimum and joint covariance are th
   CHECK(Pd.row(5).norm() == 0.0);  // the fixed extrinsic orientation
   // One block alone: the diagonal block of the joint; a fixed block or a stranger: refused.
   Eigen::MatrixXd P1;
-  const tree::NodeRef kf = Dense::TreeT::ref(d.tree().lastFrame());
+  const tree::NodeRef kf = OnEigen::TreeT::ref(d.tree().lastFrame());
   REQUIRE(d.backend().covariance(d.tree(), kf, 0, P1));
   CHECK((P1 - Pd.topLeftCorner<2, 2>()).norm() <= 1e-12 * P1.norm());
-  CHECK_FALSE(d.backend().covariance(d.tree(), Dense::TreeT::sensorRef(1), 1, P1));
+  CHECK_FALSE(d.backend().covariance(d.tree(), OnEigen::TreeT::sensorRef(1), 1, P1));
   const std::vector<tree::BlockRef> twice{{kf, 0}, {kf, 0}};
   CHECK_FALSE(d.backend().covariance(d.tree(), twice, P1));
   CHECK(P1.rows() == 2);  // untouched
 }
 
-TEST_CASE("dense back-end: a marginalizing window with robust fixes and an outlier ends where Ceres' does",
-          "[solver][dense]") {
+TEST_CASE("Eigen back-end: a marginalizing window with robust fixes and an outlier ends where Ceres' does",
+          "[solver][eigen]") {
   const Setup s{.window = 4, .fixes = true};
   Ceres c(paramsFor<Ceres>(s));
-  Dense d(paramsFor<Dense>(s));
+  OnEigen d(paramsFor<OnEigen>(s));
   drive(c, s, 20.0);
   drive(d, s, 20.0);
   REQUIRE(d.manager().marginalized_total > 0);  // the prior with run-time places is in both
@@ -160,16 +160,16 @@ TEST_CASE("dense back-end: a marginalizing window with robust fixes and an outli
   CHECK((Pd - Pc).norm() <= 1e-5 * Pc.norm());
 }
 
-TEST_CASE("dense back-end: a solve that cannot start leaves every block as it was, and says why", "[solver][dense]") {
+TEST_CASE("Eigen back-end: a solve that cannot start leaves every block as it was, and says why", "[solver][eigen]") {
   const Setup s{};
-  Dense d(paramsFor<Dense>(s));
+  OnEigen d(paramsFor<OnEigen>(s));
   drive(d, s, 5.0);
   // A landmark's value becomes NaN (a user's bad initial guess): its factors cannot be evaluated.
   std::vector<Eigen::Vector2d> before;
   for (const auto& [ns, h] : d.tree().trajectory()) before.push_back(d.tree().frame(h)->blocks.state.get<key::P>().coeffs());
   tree::NodeRef lmk;
   d.tree().landmarks<PointLandmark2d>().forEach([&](auto h, const auto& n) {
-    if (n.data.id == 0) lmk = Dense::TreeT::ref(h);
+    if (n.data.id == 0) lmk = OnEigen::TreeT::ref(h);
   });
   REQUIRE(d.tree().exists(lmk));
   d.tree().setBlock(lmk, 0, [](auto& b) { b.data()[0] = std::numeric_limits<double>::quiet_NaN(); }, tree::Event::Type::kBlockValue);
@@ -180,39 +180,39 @@ TEST_CASE("dense back-end: a solve that cannot start leaves every block as it wa
   for (const auto& [ns, h] : d.tree().trajectory()) CHECK(d.tree().frame(h)->blocks.state.get<key::P>().coeffs() == before[i++]);
 }
 
-TEST_CASE("dense back-end: its parameters from JSON, Ceres-only keys refused by name", "[solver][dense][json]") {
+TEST_CASE("Eigen back-end: its parameters from JSON, Ceres-only keys refused by name", "[solver][eigen][json]") {
   params::Reader ok(params::parse(R"({"max_iterations": 7, "initial_trust_region_radius": 1e8})"));
-  const auto p = ok.as<dense_backend::Params>();
+  const auto p = ok.as<eigen_backend::Params>();
   ok.finish();
   CHECK(p.max_iterations == 7);
   CHECK(p.initial_trust_region_radius == 1e8);
-  CHECK(p.function_tolerance == dense_backend::Params{}.function_tolerance);
+  CHECK(p.function_tolerance == eigen_backend::Params{}.function_tolerance);
   std::string error;
   try {
     params::Reader r(params::parse(R"({"linear_solver": "dense_qr"})"));
-    static_cast<void>(r.as<dense_backend::Params>());
+    static_cast<void>(r.as<eigen_backend::Params>());
     r.finish();
   } catch (const params::Error& e) {
     error = e.what();
   }
   CHECK(error.find("[wolfpack.param.unknown_key] /linear_solver") == 0);
-  // A Problem's file written for Ceres, read for the dense back-end: the Ceres-only key is named.
+  // A Problem's file written for Ceres, read for the Eigen back-end: the Ceres-only key is named.
   error.clear();
   try {
-    static_cast<void>(loadProblemParams<Dense>(WOLFPACK_EXAMPLES_DIR "/hello_wolfpack.json"));
+    static_cast<void>(loadProblemParams<OnEigen>(WOLFPACK_EXAMPLES_DIR "/hello_wolfpack.json"));
   } catch (const params::Error& e) {
     error = e.what();
   }
   CHECK(error.find("/solver/linear_solver: unknown key") != std::string::npos);
 }
 
-TEST_CASE("dense back-end: the header's minimal use", "[solver][dense][docs]") {
+TEST_CASE("Eigen back-end: the header's minimal use", "[solver][eigen][docs]") {
   const Setup s{};
-  const Dense::Params params = paramsFor<Dense>(s);
-  auto feed = [&](Dense& e) { drive(e, s, 3.0); };
-  const std::vector<tree::BlockRef> blocks{{Dense::TreeT::sensorRef(1), 0}};  // the extrinsic position
-  // doc-snippet: include/wolfpack/solver/dense/dense_backend.hpp
-  Dense est(params);
+  const OnEigen::Params params = paramsFor<OnEigen>(s);
+  auto feed = [&](OnEigen& e) { drive(e, s, 3.0); };
+  const std::vector<tree::BlockRef> blocks{{OnEigen::TreeT::sensorRef(1), 0}};  // the extrinsic position
+  // doc-snippet: include/wolfpack/solver/eigen/eigen_backend.hpp
+  OnEigen est(params);
   feed(est);  // the data, through est.process<"name">(t, data)
   const SolveReport r = est.solve();
   Eigen::MatrixXd P;  // the joint covariance of `blocks` (tree::BlockRef), cross terms included
