@@ -70,14 +70,15 @@ target_include_directories(wolfpack INTERFACE
 target_compile_features(wolfpack INTERFACE cxx_std_20)
 target_link_libraries(wolfpack INTERFACE Eigen3::Eigen)
 
-# --- wolfpack::motion: the IMU model's double-precision code, compiled once ---
-# src/motion/ instantiates Imu<double>'s code and its factors (TUs split for speed: src/motion/README.md);
+# --- wolfpack::motion: the IMU's and Odom2d's double-precision code, compiled once ---
+# src/motion/ instantiates Imu<double>'s code and its factors, and Odom2d<double>'s step and factor
+# (TUs split for speed: src/motion/README.md);
 # a target that links this library gets WOLFPACK_MOTION_PRECOMPILED (INTERFACE: not these TUs), under
 # which the model headers declare those instantiations extern, so no TU of its own compiles them again
 # (the motion core TU: 9.2 → 2.2 s of CPU). Header-only use (the firmware, anything that links only
 # wolfpack::wolfpack) instantiates them where used, as before.
 add_library(wolfpack_motion STATIC src/motion/imu_step.cpp src/motion/imu_step_combined.cpp src/motion/imu_queries.cpp
-                                   src/motion/imu_factor.cpp src/motion/imu_factor_combined.cpp)
+                                   src/motion/imu_factor.cpp src/motion/imu_factor_combined.cpp src/motion/odom2d.cpp)
 add_library(wolfpack::motion ALIAS wolfpack_motion)
 set_target_properties(wolfpack_motion PROPERTIES EXPORT_NAME motion POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(wolfpack_motion PUBLIC wolfpack)

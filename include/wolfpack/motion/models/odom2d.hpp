@@ -149,3 +149,20 @@ class Odom2dTwist : public PlanarModelBase<S> {
 };
 
 }  // namespace wolfpack::motion
+
+#ifdef WOLFPACK_MOTION_PRECOMPILED
+// Compiled once in wolfpack::motion (src/motion/odom2d.cpp): Odom2d<double>'s step through the
+// generic pipeline (it has no fused one) and its factor, as the IMU's (imu.hpp).
+#include <wolfpack/motion/motion_factor.hpp>
+#include <wolfpack/motion/preintegrator.hpp>
+
+namespace wolfpack::motion {
+extern template void referenceStep<Odom2d<double>>(const Odom2d<double>&, Odom2d<double>::Delta&,
+                                                   ModelTypes<Odom2d<double>>::DeltaCov*,
+                                                   ModelTypes<Odom2d<double>>::CalibJac*, const Odom2d<double>::Data&,
+                                                   const Odom2d<double>::Calib&, double,
+                                                   ModelTypes<Odom2d<double>>::CalibJac*,
+                                                   ModelTypes<Odom2d<double>>::CalibCov*);
+extern template class MotionFactor<Odom2d<double>>;
+}  // namespace wolfpack::motion
+#endif
