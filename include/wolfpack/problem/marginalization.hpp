@@ -132,6 +132,21 @@ bool linearizeFactor(const Node& n, LinearTerm& out, double* squared_norm = null
   return true;
 }
 
+// A block's prior W (x ⊖ mean) (prior_factor.hpp) as a term on that block; false when it has none.
+template <class Block>
+bool linearizePrior(const Block& block, std::uint64_t serial, LinearTerm& out) {
+  using G = typename Block::Group;
+  const auto prior = priorFactorOf(block);
+  if (!prior) return false;
+  typename PriorFactor<G>::Residual r;
+  typename PriorFactor<G>::template Jacobian<G> J;
+  (*prior)(lie::Map<const G>(block.data()), r, &J);
+  out.r = r;
+  out.serial.assign(1, serial);
+  out.J.assign(1, Eigen::MatrixXd(J));  // constructed, not assigned into: GCC 12 misreads a 1×1 copy (-Warray-bounds)
+  return true;
+}
+
 // Pivoted Cholesky of a positive semi-definite A: A(perm, perm) = L Lᵀ with L n × rank, stopping at
 // the first pivot below tol (the rank). Loops on MatrixXd rather than Eigen's LDLT/eigen solvers:
 // the same factor for these small dense matrices, and a fraction of their compile time (Eigen's
@@ -329,18 +344,10 @@ std::optional<Marginalized> marginalizeFrame(TreeT& tree, tree::Handle<typename 
     tree.visitNode(o, [&](auto& n) {
       if constexpr (requires { n.blocks; }) {
         n.blocks.forEach([&](auto k, auto, auto& block) {
-          using G = typename std::remove_reference_t<decltype(block)>::Group;
           const std::uint64_t serial = n.blocks.serial[k.value];
           if (serial == 0 || block.fixed()) return;
-          const auto prior = priorFactorOf(block);  // the back-end's prior residual (prior_factor.hpp)
-          if (!prior) return;
-          typename PriorFactor<G>::Residual r;
-          typename PriorFactor<G>::template Jacobian<G> J;
-          (*prior)(lie::Map<const G>(block.data()), r, &J);
-          detail::LinearTerm t;
-          t.r = r;
-          t.serial = {serial};
-          t.J = {Eigen::MatrixXd(J)};
+          detail::LinearTerm t;  // the back-ends' prior residual
+          if (!detail::linearizePrior(block, serial, t)) return;
           blockOf(serial, o, k.value);
           terms.push_back(std::move(t));
         });

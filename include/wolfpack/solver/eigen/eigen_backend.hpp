@@ -36,7 +36,6 @@
 //    loss's curved part the two back-ends may stop a little apart.
 #pragma once
 
-#include <wolfpack/factor/prior_factor.hpp>
 #include <wolfpack/lie/map.hpp>
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/problem/marginalization.hpp>
@@ -311,6 +310,7 @@ class Engine {
   struct Block {
     tree::NodeRef owner;
     std::size_t key = 0;
+    std::uint64_t serial = 0;
     int tangent = 0, ambient = 0;
     int column = -1;  // in H; −1: fixed
     double* data = nullptr;
@@ -330,6 +330,7 @@ class Engine {
         Block b;
         b.owner = n.owner[p];
         b.key = n.key[p];
+        b.serial = n.serial[p];
         bool fixed = true;
         tree.visitBlock(b.owner, b.key, [&](auto& block) {
           using G = typename std::remove_reference_t<decltype(block)>::Group;
@@ -415,15 +416,8 @@ class Engine {
       for (const Block& b : e.blocks_) {  // the blocks' priors: W (x ⊖ mean)
         if (!b.has_prior || b.column < 0) continue;
         tree.visitBlock(b.owner, b.key, [&](auto& block) {
-          using G = typename std::remove_reference_t<decltype(block)>::Group;
-          const auto prior = priorFactorOf(block);
-          if (!prior) return;
-          typename PriorFactor<G>::Residual r;
-          typename PriorFactor<G>::template Jacobian<G> J;
-          (*prior)(lie::Map<const G>(block.data()), r, &J);
-          t.r = r;
-          t.J.assign(1, Eigen::MatrixXd(J));
-          out.cost += 0.5 * r.squaredNorm();
+          if (!wolfpack::detail::linearizePrior(block, b.serial, t)) return;
+          out.cost += 0.5 * t.r.squaredNorm();
           const int c[1] = {b.column}, d[1] = {b.tangent};
           out.add(t, c, d);
         });
