@@ -92,12 +92,26 @@ if(WOLFPACK_SANITIZE)  # as wolfpack::ceres below: instrumented like the tests t
 endif()
 
 # --- wolfpack::json: params/ (nlohmann-json) ---
+# A compiled library: params::Reader's walk of the document (src/params/reader.cpp) is compiled once
+# here, so that a TU reading a Problem's parameters neither includes nor instantiates nlohmann-json
+# (hello_wolfpack: 4.6 s of CPU and 214 MB at -O2). params/load.hpp, for code that wants the document
+# itself, still includes it: the dependency stays public.
 find_package(nlohmann_json 3.11 QUIET)
 if(nlohmann_json_FOUND)
-  add_library(wolfpack_json INTERFACE)
+  add_library(wolfpack_json STATIC src/params/reader.cpp)
   add_library(wolfpack::json ALIAS wolfpack_json)
-  set_target_properties(wolfpack_json PROPERTIES EXPORT_NAME json)
-  target_link_libraries(wolfpack_json INTERFACE wolfpack nlohmann_json::nlohmann_json)
+  set_target_properties(wolfpack_json PROPERTIES EXPORT_NAME json POSITION_INDEPENDENT_CODE ON)
+  target_link_libraries(wolfpack_json PUBLIC wolfpack nlohmann_json::nlohmann_json)
+  if(PROJECT_IS_TOP_LEVEL)
+    target_compile_options(wolfpack_json PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  endif()
+  if(WOLFPACK_SANITIZE)  # as wolfpack::ceres below
+    target_compile_options(wolfpack_json PRIVATE ${WOLFPACK_SANITIZE_FLAGS})
+  endif()
+  if(WOLFPACK_FUZZ)  # the reader is what params_fuzz fuzzes: instrumented and covered like the harness
+    target_compile_options(wolfpack_json PRIVATE -fsanitize=fuzzer-no-link,address,undefined
+                                                 -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  endif()
 endif()
 
 # --- wolfpack::ceres: solver/ceres/ (Ceres + SuiteSparse) ---

@@ -4,6 +4,7 @@
 #include "imu_gnss.hpp"
 #include "imu_gnss_run.hpp"
 
+#include <wolfpack/params/load.hpp>
 #include <wolfpack/problem/problem_json.hpp>
 #include <wolfpack/solver/ceres/backend_params_json.hpp>
 #include <wolfpack/tree/tree_dot.hpp>

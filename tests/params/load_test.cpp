@@ -61,6 +61,44 @@ TEST_CASE("params error: parse, from a file and from a string", "[params][load][
         "while parsing value - unexpected end of input; expected '[', '{', or a literal");
 }
 
+// reader.hpp's "Minimal use" block, at namespace scope as it is written.
+namespace doc_reader {
+// doc-snippet: include/wolfpack/params/reader.hpp
+struct ImuNoiseParams { double acc_noise = 0, gyro_noise = 0, acc_drift = 1e-4, gyro_drift = 1e-5; };
+
+// Found by ADL: lets `required<ImuNoiseParams>(key)` / `optional(key, fallback)` read the struct.
+void readParams(params::Reader& r, ImuNoiseParams& p) {
+  p.acc_noise  = r.required<double>("acc_noise", params::positive());
+  p.gyro_noise = r.required<double>("gyro_noise", params::positive());
+  p.acc_drift  = r.optional("acc_drift", p.acc_drift, params::nonNegative());   // default: as declared
+  p.gyro_drift = r.optional("gyro_drift", p.gyro_drift, params::nonNegative());
+}
+
+ImuNoiseParams readImu(const std::string& json_file) {
+  params::Reader root = params::Reader::fromFile(json_file);   // or Reader::fromText(text)
+  auto imu = root.child("sensors").required<ImuNoiseParams>("imu");
+  root.finish();  // throws [wolfpack.param.unknown_key] /sensors/imu/acc_nosie: unknown key, did you mean "acc_noise"?
+  return imu;
+}
+// doc-snippet-end
+}  // namespace doc_reader
+
+TEST_CASE("doc snippet: params/reader.hpp", "[params][load][docs]") {
+  const TempFile good("doc_reader.json", R"({"sensors": {"imu": {"acc_noise": 0.02, "gyro_noise": 0.001}}})");
+  const doc_reader::ImuNoiseParams imu = doc_reader::readImu(good.path.string());
+  CHECK(imu.acc_noise == 0.02);
+  CHECK(imu.gyro_noise == 0.001);
+  CHECK(imu.acc_drift == 1e-4);  // as declared
+  const TempFile typo("doc_reader_typo.json",
+                      R"({"sensors": {"imu": {"acc_noise": 0.02, "gyro_noise": 0.001, "acc_nosie": 1}}})");
+  CHECK(errorText([&] { (void)doc_reader::readImu(typo.path.string()); }) ==
+        "[wolfpack.param.unknown_key] /sensors/imu/acc_nosie: unknown key, did you mean \"acc_noise\"?");
+  CHECK(errorText([] { (void)doc_reader::readImu("/nonexistent/doc_reader.json"); }) ==
+        "[wolfpack.param.file] /nonexistent/doc_reader.json: cannot open file");
+  CHECK(errorText([] { (void)params::Reader::fromText("{\"a\": x}", "inline.json"); }).rfind(
+            "[wolfpack.param.parse] inline.json: invalid JSON at byte 7", 0) == 0);
+}
+
 // load.hpp's "Minimal use" block (cmake/check_doc_snippets.cmake compares them).
 TEST_CASE("doc snippet: params/load.hpp", "[params][load][docs]") {
   const TempFile f("doc.json", "{\"acc_noise\": 0.02}");

@@ -5,6 +5,7 @@
 
 #include "problem/hello_world.hpp"
 
+#include <wolfpack/params/load.hpp>
 #include <wolfpack/problem/problem_json.hpp>
 #include <wolfpack/solver/ceres/backend_params_json.hpp>
 #include <wolfpack/tree/tree_dot.hpp>
@@ -675,8 +676,8 @@ TEST_CASE("doc snippets: README's Problem, problem.hpp, problem_json.hpp, health
     // doc-snippet: include/wolfpack/problem/problem_json.hpp
     #include <wolfpack/problem/problem_json.hpp>
     Estimator est(loadProblemParams<Estimator>(json_file));   // throws params::Error
-    // or, from a document:  params::Reader root(params::parse(text));
-    //                       auto p = readProblemParams<Estimator>(root);  root.finish();
+    // or, from text:  params::Reader root = params::Reader::fromText(text);
+    //                  auto p = readProblemParams<Estimator>(root);  root.finish();
     // doc-snippet-end
     CHECK(est.tree().numFrames() == 0);
   }

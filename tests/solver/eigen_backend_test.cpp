@@ -181,7 +181,7 @@ TEST_CASE("Eigen back-end: a solve that cannot start leaves every block as it wa
 }
 
 TEST_CASE("Eigen back-end: its parameters from JSON, Ceres-only keys refused by name", "[solver][eigen][json]") {
-  params::Reader ok(params::parse(R"({"max_iterations": 7, "initial_trust_region_radius": 1e8})"));
+  params::Reader ok = params::Reader::fromText(R"({"max_iterations": 7, "initial_trust_region_radius": 1e8})");
   const auto p = ok.as<eigen_backend::Params>();
   ok.finish();
   CHECK(p.max_iterations == 7);
@@ -189,7 +189,7 @@ TEST_CASE("Eigen back-end: its parameters from JSON, Ceres-only keys refused by 
   CHECK(p.function_tolerance == eigen_backend::Params{}.function_tolerance);
   std::string error;
   try {
-    params::Reader r(params::parse(R"({"linear_solver": "dense_qr"})"));
+    params::Reader r = params::Reader::fromText(R"({"linear_solver": "dense_qr"})");
     static_cast<void>(r.as<eigen_backend::Params>());
     r.finish();
   } catch (const params::Error& e) {

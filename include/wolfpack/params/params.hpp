@@ -1,6 +1,6 @@
 // wolfpack/params/params.hpp — aggregator: everything of params/ (Error, rules, Reader, load/parse).
-// With the `*_json.hpp` readers kept beside their types (docs/json.md), the only headers of wolfpack that
-// include nlohmann-json; link wolfpack::json to use them.
+// Link wolfpack::json to use them. Of params/, only load.hpp includes nlohmann-json (reader.hpp its
+// forward declarations): a reader that needs no document of its own includes reader.hpp and rules.hpp.
 #pragma once
 
 #include "wolfpack/params/error.hpp"

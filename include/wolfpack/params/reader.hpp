@@ -19,9 +19,12 @@
 //     p.gyro_drift = r.optional("gyro_drift", p.gyro_drift, params::nonNegative());
 //   }
 //
-//   params::Reader root(params::load("estimator.json"));
-//   auto imu = root.child("sensors").required<ImuNoiseParams>("imu");
-//   root.finish();  // throws [wolfpack.param.unknown_key] /sensors/imu/acc_nosie: unknown key, did you mean "acc_noise"?
+//   ImuNoiseParams readImu(const std::string& json_file) {
+//     params::Reader root = params::Reader::fromFile(json_file);   // or Reader::fromText(text)
+//     auto imu = root.child("sensors").required<ImuNoiseParams>("imu");
+//     root.finish();  // throws [wolfpack.param.unknown_key] /sensors/imu/acc_nosie: unknown key, did you mean "acc_noise"?
+//     return imu;
+//   }
 //
 // What can be read (`Decoder<T>`; specialize it for your own value types):
 //   bool (JSON true/false only) · integers (JSON integers only: 1.5 and 2.0 are rejected; checked
@@ -39,6 +42,12 @@
 //     first present key that is not known, walking the opened objects in path order and keys in
 //     alphabetical order (nlohmann keeps objects sorted).
 //   * Errors are `params::Error` with the JSON pointer of the value (see error.hpp).
+//   * This header does not include nlohmann-json (only its forward declarations): the document, the
+//     walk and the final check are compiled once in wolfpack::json (src/params/reader.cpp); the
+//     templates here (the decoders, the rules) call them. A TU that reads a whole Problem's parameters
+//     paid 4.6 s of CPU and 214 MB at -O2 for the JSON library when it was inline (hello_wolfpack).
+//     Code that wants the document itself (`json()`, `required<nlohmann::json>`) includes
+//     <nlohmann/json.hpp>, or params/load.hpp for `parse`/`load`.
 //
 // WARNING
 // -------
@@ -51,16 +60,15 @@
 //   * Duplicate keys in a JSON object are not detected (nlohmann keeps the last one).
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <limits>
-#include <map>
 #include <memory>
 #include <optional>
-#include <set>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -68,7 +76,7 @@
 #include <vector>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
+#include <nlohmann/json_fwd.hpp>
 
 #include "wolfpack/params/error.hpp"
 #include "wolfpack/params/rules.hpp"
@@ -100,97 +108,15 @@ inline std::string escapePointerToken(std::string_view key) {
   return out;
 }
 
-// A key as error messages show it: whole up to 60 bytes, else its start and its length (a 2 MB
-// misspelled key was echoed whole).
-inline std::string shownKey(std::string_view key) {
-  constexpr std::size_t kMax = 60;
-  if (key.size() <= kMax) return std::string(key);
-  return std::string(key.substr(0, 40)) + "... (" + std::to_string(key.size()) + " bytes)";
-}
+// What all readers of one document share: the document and, per opened object, the keys asked for
+// (src/params/reader.cpp).
+struct Session;
 
-// Writes compact JSON text of j into out until out holds `budget` characters. Recursion ends with
-// the budget (each level writes at least one character), so a value nested 100000 deep costs what a
-// short one does; json::dump() recursed through all of it and overflowed the stack.
-inline void dumpUpTo(const nlohmann::json& j, std::string& out, std::size_t budget) {
-  if (out.size() >= budget) return;
-  if (j.is_object() || j.is_array()) {
-    out += j.is_object() ? '{' : '[';
-    bool first = true;
-    for (const auto& item : j.items()) {
-      if (out.size() >= budget) return;
-      if (!first) out += ',';
-      first = false;
-      if (j.is_object()) out += nlohmann::json(shownKey(item.key())).dump() + ':';
-      dumpUpTo(item.value(), out, budget);
-    }
-    out += j.is_object() ? '}' : ']';
-  } else {
-    out += j.dump();  // a scalar: a string's dump is as long as the string, cut below
-  }
-}
-
-// Compact JSON text of a value, shortened for messages.
-inline std::string shortDump(const nlohmann::json& j) {
-  constexpr std::size_t kMax = 60;
-  std::string text;
-  dumpUpTo(j, text, kMax + 1);
-  if (text.size() > kMax) text = text.substr(0, kMax - 3) + "...";
-  return text;
-}
-
-// Optimal-string-alignment distance: Levenshtein plus adjacent transpositions ("nosie" → "noise" is 1).
-inline std::size_t editDistance(std::string_view a, std::string_view b) {
-  const std::size_t n = a.size();
-  const std::size_t m = b.size();
-  std::vector<std::size_t> d((n + 1) * (m + 1));
-  auto at = [&](std::size_t i, std::size_t j) -> std::size_t& { return d[i * (m + 1) + j]; };
-  for (std::size_t i = 0; i <= n; ++i) at(i, 0) = i;
-  for (std::size_t j = 0; j <= m; ++j) at(0, j) = j;
-  for (std::size_t i = 1; i <= n; ++i) {
-    for (std::size_t j = 1; j <= m; ++j) {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      at(i, j) = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
-        at(i, j) = std::min(at(i, j), at(i - 2, j - 2) + 1);
-    }
-  }
-  return at(n, m);
-}
-
-// The known key nearest to `key`, if it is near enough to be a plausible typo.
-inline std::optional<std::string> nearestKey(std::string_view key, const std::set<std::string, std::less<>>& known) {
-  const std::size_t limit = key.size() <= 3 ? 1 : key.size() <= 8 ? 2 : 3;
-  std::optional<std::string> best;
-  std::size_t bestDistance = limit + 1;
-  for (const std::string& k : known) {
-    // The distance is at least the length difference: skip what cannot be near before paying
-    // |key|·|k| (a 2 MB key cost 690 MB and 35 s).
-    const std::size_t gap = key.size() > k.size() ? key.size() - k.size() : k.size() - key.size();
-    if (gap >= bestDistance) continue;
-    const std::size_t dist = editDistance(key, k);
-    if (dist < bestDistance) {
-      bestDistance = dist;
-      best = k;
-    }
-  }
-  return best;
-}
-
-// What all readers of one document share: the document and, per opened object, the keys asked for.
-struct Session {
-  explicit Session(nlohmann::json doc) : document(std::move(doc)) {}
-  struct Opened {
-    const nlohmann::json* node = nullptr;
-    std::set<std::string, std::less<>> known;
-  };
-  nlohmann::json document;
-  std::map<std::string, Opened, std::less<>> opened;  // by JSON pointer
-
-  Opened& open(const std::string& path, const nlohmann::json* node) {
-    Opened& o = opened[path];
-    o.node = node;
-    return o;
-  }
+// A JSON integer as read: its sign decides which member holds it.
+struct Integer {
+  bool is_unsigned = false;
+  std::uint64_t u = 0;
+  std::int64_t i = 0;
 };
 
 template <class T>
@@ -223,24 +149,24 @@ inline constexpr bool kAlwaysFalse = false;
 class Reader {
  public:
   // The root reader; it owns (a move of) the document.
-  explicit Reader(nlohmann::json document)
-      : session_(std::make_shared<detail::Session>(std::move(document))), node_(&session_->document) {}
+  explicit Reader(nlohmann::json document);
+  // The root reader of a JSON file or text (comments allowed); wolfpack.param.file / .parse errors.
+  [[nodiscard]] static Reader fromFile(const std::filesystem::path& path);
+  [[nodiscard]] static Reader fromText(std::string_view text, const std::string& source = "<string>");
 
   // --- values ---------------------------------------------------------------------------------
   // The value of `key`, which must be present; rules are checked on it.
   template <class T, class... Rules>
   [[nodiscard]] T required(std::string_view key, const Rules&... rules) const {
-    const nlohmann::json* value = lookup(key);
-    if (value == nullptr) throw Error(ErrorKind::Missing, memberPath(key), "required key is missing");
-    return readAt<T>(Reader(session_, value, memberPath(key)), nullptr, rules...);
+    return readAt<T>(at(key), nullptr, rules...);
   }
 
   // The value of `key` if present (rules checked), else `fallback` (not checked).
   template <class T, class... Rules>
   [[nodiscard]] T optional(std::string_view key, const T& fallback, const Rules&... rules) const {
-    const nlohmann::json* value = lookup(key);
-    if (value == nullptr) return fallback;
-    return readAt<T>(Reader(session_, value, memberPath(key)), &fallback, rules...);
+    const std::optional<Reader> value = optionalMember(key);
+    if (!value) return fallback;
+    return readAt<T>(*value, &fallback, rules...);
   }
 
   // This reader's own value as a T (used by decoders; also for a document whose root is a value).
@@ -249,131 +175,59 @@ class Reader {
     return readAt<T>(*this, nullptr, rules...);
   }
 
+  // The value under `key` as a reader of its own (required; asked for, not opened).
+  [[nodiscard]] Reader at(std::string_view key) const;
+  // Asks for `key` (it counts as known, present or not) and says whether it is present.
+  [[nodiscard]] bool ask(std::string_view key) const;
+  // Asks for `key` and fails with wolfpack.param.missing when it is absent.
+  void require(std::string_view key) const;
+
   // --- structure ------------------------------------------------------------------------------
   // The object under `key` (required).
-  [[nodiscard]] Reader child(std::string_view key) const {
-    const nlohmann::json* value = lookup(key);
-    if (value == nullptr) throw Error(ErrorKind::Missing, memberPath(key), "required key is missing");
-    Reader r(session_, value, memberPath(key));
-    r.openObject();
-    return r;
-  }
-
+  [[nodiscard]] Reader child(std::string_view key) const;
   // The object under `key`, or nothing when the key is absent.
-  [[nodiscard]] std::optional<Reader> optionalChild(std::string_view key) const {
-    const nlohmann::json* value = lookup(key);
-    if (value == nullptr) return std::nullopt;
-    Reader r(session_, value, memberPath(key));
-    r.openObject();
-    return r;
-  }
-
+  [[nodiscard]] std::optional<Reader> optionalChild(std::string_view key) const;
   // The objects of the array under `key` (required; each element must be an object).
-  [[nodiscard]] std::vector<Reader> children(std::string_view key) const {
-    const nlohmann::json* value = lookup(key);
-    if (value == nullptr) throw Error(ErrorKind::Missing, memberPath(key), "required key is missing");
-    const Reader array(session_, value, memberPath(key));
-    array.expectArray();
-    std::vector<Reader> out;
-    out.reserve(value->size());
-    for (std::size_t i = 0; i < value->size(); ++i) {
-      out.push_back(array.element(i));
-      out.back().openObject();
-    }
-    return out;
-  }
-
+  [[nodiscard]] std::vector<Reader> children(std::string_view key) const;
   // A cursor onto element i of this array (type error if this is not an array or i is past its end).
-  [[nodiscard]] Reader element(std::size_t i) const {
-    expectArray();
-    if (i >= node_->size())
-      throw Error(ErrorKind::Type, path_, "must have more than " + std::to_string(i) + " elements",
-                  std::to_string(node_->size()));
-    return Reader(session_, &(*node_)[i], path_ + "/" + std::to_string(i));
-  }
+  [[nodiscard]] Reader element(std::size_t i) const;
 
   // --- looking without reading ----------------------------------------------------------------
-  [[nodiscard]] bool has(std::string_view key) const {
-    return node_->is_object() && node_->find(key) != node_->end();
-  }
-  [[nodiscard]] std::vector<std::string> keys() const {
-    std::vector<std::string> out;
-    if (node_->is_object())
-      for (const auto& item : node_->items()) out.push_back(item.key());
-    return out;
-  }
+  [[nodiscard]] bool has(std::string_view key) const;
+  [[nodiscard]] std::vector<std::string> keys() const;
   [[nodiscard]] const std::string& path() const noexcept { return path_; }  // JSON pointer, "" = root
   [[nodiscard]] const nlohmann::json& json() const noexcept { return *node_; }
+  // This value as compact JSON text, shortened for messages (what errors show after "got").
+  [[nodiscard]] std::string shortText() const;
 
   // --- the final check ------------------------------------------------------------------------
   // Throws wolfpack.param.unknown_key for the first key, in an object opened under this reader,
   // that nothing asked for.
-  void finish() const {
-    for (const auto& [objectPath, opened] : session_->opened) {
-      const bool inside = objectPath == path_ || (objectPath.size() > path_.size() &&
-                                                   objectPath.compare(0, path_.size(), path_) == 0 &&
-                                                   objectPath[path_.size()] == '/');
-      if (!inside) continue;
-      for (const auto& item : opened.node->items()) {
-        if (opened.known.find(item.key()) != opened.known.end()) continue;
-        throw Error(ErrorKind::UnknownKey, objectPath + "/" + detail::escapePointerToken(detail::shownKey(item.key())),
-                    unknownKeyRule(item.key(), opened.known));
-      }
-    }
-  }
+  void finish() const;
 
   // --- for decoders ---------------------------------------------------------------------------
   // Type errors at this reader's path, with its value in the message.
-  [[noreturn]] void failType(std::string rule) const {
-    throw Error(ErrorKind::Type, path_, std::move(rule), detail::shortDump(*node_));
-  }
-  [[noreturn]] void failRange(std::string rule) const {
-    throw Error(ErrorKind::Range, path_, std::move(rule), detail::shortDump(*node_));
-  }
-  void expectObject() const {
-    if (!node_->is_object()) failType("must be an object");
-  }
-  void expectArray() const {
-    if (!node_->is_array()) failType("must be an array");
-  }
-  void expectArraySize(std::size_t n, std::string_view what = "elements") const {
-    expectArray();
-    if (node_->size() != n)
-      throw Error(ErrorKind::Type, path_, "must have " + std::to_string(n) + " " + std::string(what),
-                  std::to_string(node_->size()));
-  }
+  [[noreturn]] void failType(std::string rule) const;
+  [[noreturn]] void failRange(std::string rule) const;
+  void expectObject() const;
+  void expectArray() const;
+  void expectArraySize(std::size_t n, std::string_view what = "elements") const;
+  // The number of elements of this array (type error if it is not one).
+  [[nodiscard]] std::size_t arraySize() const;
   // Marks this object as read-through: its keys must all be asked for by the time of finish().
-  void openObject() const {
-    expectObject();
-    session_->open(path_, node_);
-  }
+  void openObject() const;
+  // This value as a scalar; a type error when it is not one of that JSON type.
+  [[nodiscard]] bool boolean() const;
+  [[nodiscard]] detail::Integer integer() const;
+  [[nodiscard]] double number() const;
+  [[nodiscard]] std::string string() const;
 
  private:
   Reader(std::shared_ptr<detail::Session> session, const nlohmann::json* node, std::string path)
       : session_(std::move(session)), node_(node), path_(std::move(path)) {}
 
-  std::string memberPath(std::string_view key) const { return path_ + "/" + detail::escapePointerToken(key); }
-
-  // Records `key` as known in this object and returns its value, or nullptr when absent.
-  const nlohmann::json* lookup(std::string_view key) const {
-    openObject();
-    session_->opened[path_].known.emplace(key);
-    const auto it = node_->find(key);
-    return it == node_->end() ? nullptr : &*it;
-  }
-
-  static std::string unknownKeyRule(const std::string& key, const std::set<std::string, std::less<>>& known) {
-    if (known.empty()) return "unknown key, nothing is read here";
-    if (auto near = detail::nearestKey(key, known)) return "unknown key, did you mean \"" + *near + "\"?";
-    std::string rule = "unknown key, expected one of ";
-    bool first = true;
-    for (const std::string& k : known) {
-      if (!first) rule += ", ";
-      rule += '"' + k + '"';
-      first = false;
-    }
-    return rule;
-  }
+  // The member `key` of this object (asked for), or nothing when absent.
+  std::optional<Reader> optionalMember(std::string_view key) const;
 
   template <class T, class... Rules>
   static T readAt(const Reader& node, const T* fallback, const Rules&... rules);
@@ -410,32 +264,24 @@ struct Decoder {
 
 template <>
 struct Decoder<bool> {
-  static bool decode(const Reader& node) {
-    if (!node.json().is_boolean()) node.failType("must be a boolean");
-    return node.json().get<bool>();
-  }
+  static bool decode(const Reader& node) { return node.boolean(); }
 };
 
 template <class T>
 struct Decoder<T, std::enable_if_t<std::is_integral_v<T> && !std::is_same_v<T, bool>>> {
   static T decode(const Reader& node) {
-    const nlohmann::json& j = node.json();
-    if (!j.is_number_integer()) node.failType("must be an integer");  // also true for unsigned
-    const bool fits = j.is_number_unsigned() ? std::in_range<T>(j.get<std::uint64_t>())
-                                             : std::in_range<T>(j.get<std::int64_t>());
-    if (!fits)
+    const detail::Integer j = node.integer();
+    if (!(j.is_unsigned ? std::in_range<T>(j.u) : std::in_range<T>(j.i)))
       node.failRange("must be in [" + std::to_string(std::numeric_limits<T>::min()) + ", " +
                      std::to_string(std::numeric_limits<T>::max()) + "]");
-    return j.is_number_unsigned() ? static_cast<T>(j.get<std::uint64_t>()) : static_cast<T>(j.get<std::int64_t>());
+    return j.is_unsigned ? static_cast<T>(j.u) : static_cast<T>(j.i);
   }
 };
 
 template <class T>
 struct Decoder<T, std::enable_if_t<std::is_floating_point_v<T>>> {
   static T decode(const Reader& node) {
-    const nlohmann::json& j = node.json();
-    if (!j.is_number()) node.failType("must be a number");
-    const double v = j.get<double>();
+    const double v = node.number();
     if (std::abs(v) > static_cast<double>(std::numeric_limits<T>::max()))
       node.failRange("must be finite in " + std::string(sizeof(T) == sizeof(float) ? "float" : "double"));
     return static_cast<T>(v);
@@ -444,15 +290,13 @@ struct Decoder<T, std::enable_if_t<std::is_floating_point_v<T>>> {
 
 template <>
 struct Decoder<std::string> {
-  static std::string decode(const Reader& node) {
-    if (!node.json().is_string()) node.failType("must be a string");
-    return node.json().get<std::string>();
-  }
+  static std::string decode(const Reader& node) { return node.string(); }
 };
 
+// The value as is (a copy of the document's node): the caller includes <nlohmann/json.hpp>.
 template <>
 struct Decoder<nlohmann::json> {
-  static nlohmann::json decode(const Reader& node) { return node.json(); }
+  static nlohmann::json decode(const Reader& node);
 };
 
 template <class E, std::size_t N>
@@ -468,10 +312,10 @@ struct Decoder<std::array<E, N>> {
 template <class E, class A>
 struct Decoder<std::vector<E, A>> {
   static std::vector<E, A> decode(const Reader& node) {
-    node.expectArray();
+    const std::size_t n = node.arraySize();
     std::vector<E, A> out;
-    out.reserve(node.json().size());
-    for (std::size_t i = 0; i < node.json().size(); ++i) out.push_back(node.element(i).template as<E>());
+    out.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) out.push_back(node.element(i).template as<E>());
     return out;
   }
 };

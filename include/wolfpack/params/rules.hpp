@@ -29,14 +29,13 @@
 //     is checked once on the whole value; with a predicate on a scalar it is checked per element.
 #pragma once
 
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace wolfpack::params {
 
@@ -61,9 +60,23 @@ constexpr bool equal(const A& a, const B& b) {
 template <class T>
 concept Number = std::is_arithmetic_v<T> && !std::is_same_v<T, bool>;
 
+// A number or a string as JSON prints it ("0.0", "1e+16", "\"rk4\""): compiled in wolfpack::json
+// (src/params/reader.cpp), so that this header needs no JSON library.
+std::string jsonNumberText(double v);
+std::string jsonNumberText(std::int64_t v);
+std::string jsonNumberText(std::uint64_t v);
+std::string jsonStringText(std::string_view v);
 template <class T>
 std::string jsonText(const T& v) {
-  return nlohmann::json(v).dump();
+  if constexpr (std::is_floating_point_v<T>) {
+    return jsonNumberText(static_cast<double>(v));
+  } else if constexpr (std::is_integral_v<T> && std::is_signed_v<T>) {
+    return jsonNumberText(static_cast<std::int64_t>(v));
+  } else if constexpr (std::is_integral_v<T>) {
+    return jsonNumberText(static_cast<std::uint64_t>(v));
+  } else {
+    return jsonStringText(std::string_view(v));
+  }
 }
 }  // namespace detail
 

@@ -55,11 +55,12 @@
 // Minimal use:
 //   #include <wolfpack/problem/problem_json.hpp>
 //   Estimator est(loadProblemParams<Estimator>(json_file));   // throws params::Error
-//   // or, from a document:  params::Reader root(params::parse(text));
-//   //                       auto p = readProblemParams<Estimator>(root);  root.finish();
+//   // or, from text:  params::Reader root = params::Reader::fromText(text);
+//   //                  auto p = readProblemParams<Estimator>(root);  root.finish();
 //
 // Invariants: only JSON-facing code lives here (the layer rule: params/ and `*_json.hpp` headers
-// may include nlohmann-json). Each reader is a `readParams(params::Reader&, X&)` in X's namespace,
+// may include nlohmann-json; this one needs only params/reader.hpp, whose walk of the document is
+// compiled in wolfpack::json). Each reader is a `readParams(params::Reader&, X&)` in X's namespace,
 // found by ADL, so that `Reader::required<X>` / `optional` read X anywhere; enums are read by
 // `params::Decoder` through `params::EnumNames<E>`. A value's size is checked when it is read, so a
 // Params read here never makes BlockInit::applyTo() refuse.
@@ -83,7 +84,9 @@
 #include <wolfpack/motion/models/odometry_noise.hpp>
 #include <wolfpack/motion/models/reported_covariance.hpp>
 #include <wolfpack/motion/preintegrator.hpp>
-#include <wolfpack/params/params.hpp>
+#include <wolfpack/params/error.hpp>
+#include <wolfpack/params/reader.hpp>
+#include <wolfpack/params/rules.hpp>
 #include <wolfpack/problem/problem.hpp>
 #include <wolfpack/problem/problem_params.hpp>
 #include <wolfpack/problem/processors/absolute_processor.hpp>
@@ -97,7 +100,6 @@
 #include <wolfpack/tree/nodes.hpp>
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 #include <array>
 #include <concepts>
@@ -173,10 +175,7 @@ struct EnumNames<tree::Loss::Kind> {
 namespace wolfpack::detail::json {
 
 // True when `key` is present; asks for it either way, so that finish() can suggest it for a typo.
-inline bool present(const params::Reader& r, std::string_view key) {
-  static_cast<void>(r.optional<nlohmann::json>(key, nullptr));
-  return r.has(key);
-}
+inline bool present(const params::Reader& r, std::string_view key) { return r.ask(key); }
 
 // The array under `key` as a vector (rules on each element), or nothing when absent.
 template <class... Rules>
@@ -214,9 +213,8 @@ BlockInit readBlock(const params::Reader& block) {
         const G X{typename G::Coeffs(*init.value)};
         if (!X.coeffs().allFinite() ||
             !((X.inverse().compose(X).coeffs() - G::identity().coeffs()).norm() < 1e-9))
-          throw params::Error(params::ErrorKind::Range, keyPath(block, "value"),
-                              "must have a nonzero rotation part of finite norm (ambient coefficients are normalized)",
-                              params::detail::shortDump(block.json().at("value")));
+          block.at("value").failRange(
+              "must have a nonzero rotation part of finite norm (ambient coefficients are normalized)");
       }
     }
   }
@@ -235,7 +233,7 @@ void readKeyBlocks(const params::Reader& state, Out& out, KeyNeed need) {
     using K = typename decltype(t)::type;
     if (need == KeyNeed::kRequiredWithValue) {
       const params::Reader block = state.child(K::kName);
-      static_cast<void>(block.required<nlohmann::json>("value"));  // the Reader's own "missing" message
+      block.require("value");  // the Reader's own "missing" message
       out[i] = readBlock<KeyGroup<K, Space>>(block);
     } else if (const std::optional<params::Reader> block = state.optionalChild(K::kName)) {
       out[i] = readBlock<KeyGroup<K, Space>>(*block);
@@ -452,12 +450,13 @@ void readParams(params::Reader& r, P& p) {
   detail::json::readTimingAndLoss(r, p);
   // A tolerance is a fraction of a sample step; one as long as max_gap (the longest step) reaches
   // across the buffer: another sensor's keyframe anywhere in it closed the whole buffer there.
-  if (Duration::fromSeconds(p.time_tolerance) >= p.preintegrator.max_gap)
-    throw params::Error(params::ErrorKind::Range, r.path() + "/time_tolerance",
-                        "must be < preintegrator.max_gap (" + std::to_string(p.preintegrator.max_gap.seconds()) +
-                            " s, the longest sample step)",
-                        params::detail::shortDump(r.has("time_tolerance") ? r.json().at("time_tolerance")
-                                                                          : nlohmann::json(p.time_tolerance)));
+  if (Duration::fromSeconds(p.time_tolerance) >= p.preintegrator.max_gap) {
+    const std::string rule = "must be < preintegrator.max_gap (" + std::to_string(p.preintegrator.max_gap.seconds()) +
+                             " s, the longest sample step)";
+    if (r.has("time_tolerance")) r.at("time_tolerance").failRange(rule);
+    throw params::Error(params::ErrorKind::Range, r.path() + "/time_tolerance", rule,
+                        params::detail::jsonText(p.time_tolerance));
+  }
   p.reintegration_threshold = r.optional("reintegration_threshold", p.reintegration_threshold, params::nonNegative());
 }
 /// AbsoluteProcessor<…>::Params.
@@ -543,7 +542,7 @@ typename ProblemT::Params readProblemParams(params::Reader& root) {
 /// The parameters in the JSON file at `path`, read and finished (unknown keys rejected).
 template <class ProblemT>
 typename ProblemT::Params loadProblemParams(const std::string& path) {
-  params::Reader root(params::load(path));
+  params::Reader root = params::Reader::fromFile(path);
   typename ProblemT::Params p = readProblemParams<ProblemT>(root);
   root.finish();
   return p;

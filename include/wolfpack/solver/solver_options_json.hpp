@@ -5,7 +5,8 @@
 // in [0, 0.1]), initial_trust_region_radius [10⁻⁴, 10¹⁶]; all optional (the defaults are p's).
 #pragma once
 
-#include <wolfpack/params/params.hpp>
+#include <wolfpack/params/reader.hpp>
+#include <wolfpack/params/rules.hpp>
 
 namespace wolfpack::solver {
 

@@ -9,6 +9,7 @@
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/plugins/point_features/point_feature_tracker.hpp>
 #include <wolfpack/problem/problem.hpp>
+#include <wolfpack/params/load.hpp>
 #include <wolfpack/problem/problem_json.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
 #include <wolfpack/solver/ceres/backend_params_json.hpp>
@@ -239,7 +240,7 @@ TEST_CASE("feature_tracker: its parameters are read from JSON, and a misspelled 
     },
     "solver": {"max_iterations": 100}
   })";
-  params::Reader root(params::parse(text));
+  params::Reader root = params::Reader::fromText(text);
   const Estimator::Params p = readProblemParams<Estimator>(root);
   root.finish();
   const auto& tracker = std::get<1>(p.processors);

@@ -6,6 +6,7 @@
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/plugins/relative_pose/place_loop_closer.hpp>
 #include <wolfpack/problem/problem.hpp>
+#include <wolfpack/params/load.hpp>
 #include <wolfpack/problem/problem_json.hpp>
 #include <wolfpack/solver/ceres/backend.hpp>
 #include <wolfpack/solver/ceres/backend_params_json.hpp>
@@ -248,7 +249,7 @@ TEST_CASE("loop_closure: its parameters are read from JSON, and a value out of r
     },
     "solver": {"max_iterations": 100}
   })";
-  params::Reader root(params::parse(text));
+  params::Reader root = params::Reader::fromText(text);
   const Estimator::Params p = readProblemParams<Estimator>(root);
   root.finish();
   const auto& closer = std::get<1>(p.processors);

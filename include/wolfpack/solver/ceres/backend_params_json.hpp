@@ -7,7 +7,8 @@
 // num_threads, threaded, check_gradients; all optional (the defaults are BackendParams').
 #pragma once
 
-#include <wolfpack/params/params.hpp>
+#include <wolfpack/params/reader.hpp>
+#include <wolfpack/params/rules.hpp>
 #include <wolfpack/problem/problem_json.hpp>
 #include <wolfpack/solver/ceres/backend_params.hpp>
 #include <wolfpack/solver/solver_options_json.hpp>

@@ -7,7 +7,8 @@
 // (linear_solver, …) are unknown here: an error that names them.
 #pragma once
 
-#include <wolfpack/params/params.hpp>
+#include <wolfpack/params/reader.hpp>
+#include <wolfpack/params/rules.hpp>
 #include <wolfpack/problem/problem_json.hpp>
 #include <wolfpack/solver/eigen/eigen_backend.hpp>
 #include <wolfpack/solver/solver_options_json.hpp>
