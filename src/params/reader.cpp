@@ -131,6 +131,22 @@ std::string jsonStringText(std::string_view v) { return nlohmann::json(v).dump()
 
 }  // namespace detail
 
+std::string Error::format(ErrorKind kind, std::string_view where, std::string_view rule, std::string_view value) {
+  std::string message;
+  message.reserve(errorId(kind).size() + where.size() + rule.size() + value.size() + 12);
+  message += '[';
+  message += errorId(kind);
+  message += "] ";
+  message += where.empty() ? std::string_view("/") : where;
+  message += ": ";
+  message += rule;
+  if (!value.empty()) {
+    message += ", got ";
+    message += value;
+  }
+  return message;
+}
+
 Reader::Reader(nlohmann::json document)
     : session_(std::make_shared<detail::Session>(std::move(document))), node_(&session_->document) {}
 

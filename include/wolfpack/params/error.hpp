@@ -68,22 +68,9 @@ class Error : public std::runtime_error {
   [[nodiscard]] const std::string& rule() const noexcept { return rule_; }
   [[nodiscard]] const std::string& value() const noexcept { return value_; }
 
+  // "[id] path: rule, got value" (src/params/reader.cpp: compiled once, not at every throw).
   [[nodiscard]] static std::string format(ErrorKind kind, std::string_view where, std::string_view rule,
-                                          std::string_view value) {
-    std::string message;
-    message.reserve(errorId(kind).size() + where.size() + rule.size() + value.size() + 12);
-    message += '[';
-    message += errorId(kind);
-    message += "] ";
-    message += where.empty() ? std::string_view("/") : where;
-    message += ": ";
-    message += rule;
-    if (!value.empty()) {
-      message += ", got ";
-      message += value;
-    }
-    return message;
-  }
+                                          std::string_view value);
 
  private:
   ErrorKind kind_;
