@@ -91,6 +91,24 @@ if(WOLFPACK_SANITIZE)  # as wolfpack::ceres below: instrumented like the tests t
   target_compile_definitions(wolfpack_motion PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
+# --- wolfpack::diagnostics: the tree check's and the health summary's plain code, compiled once ---
+# (tree/detail/diagnostics_inline.hpp) A target that links it gets WOLFPACK_DIAGNOSTICS_PRECOMPILED
+# (INTERFACE), under which tree_check.hpp and health.hpp only declare those functions: the TU that
+# checks a tree and prints its health no longer compiles them (hello_wolfpack: ~2.5 s at -O2).
+# wolfpack::ceres links it; header-only use defines them inline, as before.
+add_library(wolfpack_diagnostics STATIC src/problem/diagnostics.cpp)
+add_library(wolfpack::diagnostics ALIAS wolfpack_diagnostics)
+set_target_properties(wolfpack_diagnostics PROPERTIES EXPORT_NAME diagnostics POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(wolfpack_diagnostics PUBLIC wolfpack)
+target_compile_definitions(wolfpack_diagnostics INTERFACE WOLFPACK_DIAGNOSTICS_PRECOMPILED)
+if(PROJECT_IS_TOP_LEVEL)
+  target_compile_options(wolfpack_diagnostics PRIVATE -Wall -Wextra -Wpedantic -Werror)
+endif()
+if(WOLFPACK_SANITIZE)  # as wolfpack::ceres below
+  target_compile_options(wolfpack_diagnostics PRIVATE ${WOLFPACK_SANITIZE_FLAGS})
+  target_compile_definitions(wolfpack_diagnostics PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+
 # --- wolfpack::json: params/ (nlohmann-json) ---
 # A compiled library: params::Reader's walk of the document (src/params/reader.cpp) is compiled once
 # here, so that a TU reading a Problem's parameters neither includes nor instantiates nlohmann-json
@@ -123,7 +141,7 @@ if(Ceres_FOUND)
   add_library(wolfpack_ceres STATIC src/solver/ceres/engine_core.cpp)
   add_library(wolfpack::ceres ALIAS wolfpack_ceres)
   set_target_properties(wolfpack_ceres PROPERTIES EXPORT_NAME ceres POSITION_INDEPENDENT_CODE ON)
-  target_link_libraries(wolfpack_ceres PUBLIC wolfpack wolfpack_motion Ceres::ceres)
+  target_link_libraries(wolfpack_ceres PUBLIC wolfpack wolfpack_motion wolfpack_diagnostics Ceres::ceres)
   if(PROJECT_IS_TOP_LEVEL)
     target_compile_options(wolfpack_ceres PRIVATE -Wall -Wextra -Wpedantic -Werror)
   endif()
@@ -136,7 +154,7 @@ if(Ceres_FOUND)
 endif()
 
 # --- install + export ---
-set(_wolfpack_targets wolfpack wolfpack_motion)
+set(_wolfpack_targets wolfpack wolfpack_motion wolfpack_diagnostics)
 if(TARGET wolfpack_json)
   list(APPEND _wolfpack_targets wolfpack_json)
 endif()
