@@ -70,6 +70,23 @@ target_include_directories(wolfpack INTERFACE
 target_compile_features(wolfpack INTERFACE cxx_std_20)
 target_link_libraries(wolfpack INTERFACE Eigen3::Eigen)
 
+# The compiled parts of the package: static (PIC, for shared consumers), warnings as errors here, and
+# instrumented like the tests that link them under WOLFPACK_SANITIZE (tests/CMakeLists.txt): their
+# mutexes, threads and mirrors are what ThreadSanitizer checks, and Eigen's heap layout must match
+# across the two (ASan). wolfpack_compiled_library(<target> <export name> <sources>…): wolfpack::<name>.
+function(wolfpack_compiled_library target export_name)
+  add_library(${target} STATIC ${ARGN})
+  add_library(wolfpack::${export_name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name} POSITION_INDEPENDENT_CODE ON)
+  if(PROJECT_IS_TOP_LEVEL)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+  endif()
+  if(WOLFPACK_SANITIZE)
+    target_compile_options(${target} PRIVATE ${WOLFPACK_SANITIZE_FLAGS})
+    target_compile_definitions(${target} PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  endif()
+endfunction()
+
 # --- wolfpack::motion: the IMU's and Odom2d's double-precision code, compiled once ---
 # src/motion/ instantiates Imu<double>'s code and its factors, and Odom2d<double>'s step and factor
 # (TUs split for speed: src/motion/README.md);
@@ -77,37 +94,20 @@ target_link_libraries(wolfpack INTERFACE Eigen3::Eigen)
 # which the model headers declare those instantiations extern, so no TU of its own compiles them again
 # (the motion core TU: 9.2 → 2.2 s of CPU). Header-only use (the firmware, anything that links only
 # wolfpack::wolfpack) instantiates them where used, as before.
-add_library(wolfpack_motion STATIC src/motion/imu_step.cpp src/motion/imu_step_combined.cpp src/motion/imu_queries.cpp
-                                   src/motion/imu_factor.cpp src/motion/imu_factor_combined.cpp src/motion/odom2d.cpp)
-add_library(wolfpack::motion ALIAS wolfpack_motion)
-set_target_properties(wolfpack_motion PROPERTIES EXPORT_NAME motion POSITION_INDEPENDENT_CODE ON)
+wolfpack_compiled_library(wolfpack_motion motion src/motion/imu_step.cpp src/motion/imu_step_combined.cpp
+                          src/motion/imu_queries.cpp src/motion/imu_factor.cpp src/motion/imu_factor_combined.cpp
+                          src/motion/odom2d.cpp)
 target_link_libraries(wolfpack_motion PUBLIC wolfpack)
 target_compile_definitions(wolfpack_motion INTERFACE WOLFPACK_MOTION_PRECOMPILED)
-if(PROJECT_IS_TOP_LEVEL)
-  target_compile_options(wolfpack_motion PRIVATE -Wall -Wextra -Wpedantic -Werror)
-endif()
-if(WOLFPACK_SANITIZE)  # as wolfpack::ceres below: instrumented like the tests that link it
-  target_compile_options(wolfpack_motion PRIVATE ${WOLFPACK_SANITIZE_FLAGS})
-  target_compile_definitions(wolfpack_motion PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
-endif()
 
 # --- wolfpack::diagnostics: the tree check's and the health summary's plain code, compiled once ---
 # (tree/detail/diagnostics_inline.hpp) A target that links it gets WOLFPACK_DIAGNOSTICS_PRECOMPILED
 # (INTERFACE), under which tree_check.hpp and health.hpp only declare those functions: the TU that
 # checks a tree and prints its health no longer compiles them (hello_wolfpack: ~2.5 s at -O2).
 # wolfpack::ceres links it; header-only use defines them inline, as before.
-add_library(wolfpack_diagnostics STATIC src/problem/diagnostics.cpp)
-add_library(wolfpack::diagnostics ALIAS wolfpack_diagnostics)
-set_target_properties(wolfpack_diagnostics PROPERTIES EXPORT_NAME diagnostics POSITION_INDEPENDENT_CODE ON)
+wolfpack_compiled_library(wolfpack_diagnostics diagnostics src/problem/diagnostics.cpp)
 target_link_libraries(wolfpack_diagnostics PUBLIC wolfpack)
 target_compile_definitions(wolfpack_diagnostics INTERFACE WOLFPACK_DIAGNOSTICS_PRECOMPILED)
-if(PROJECT_IS_TOP_LEVEL)
-  target_compile_options(wolfpack_diagnostics PRIVATE -Wall -Wextra -Wpedantic -Werror)
-endif()
-if(WOLFPACK_SANITIZE)  # as wolfpack::ceres below
-  target_compile_options(wolfpack_diagnostics PRIVATE ${WOLFPACK_SANITIZE_FLAGS})
-  target_compile_definitions(wolfpack_diagnostics PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
-endif()
 
 # --- wolfpack::json: params/ (nlohmann-json) ---
 # A compiled library: params::Reader's walk of the document (src/params/reader.cpp) is compiled once
@@ -116,16 +116,8 @@ endif()
 # itself, still includes it: the dependency stays public.
 find_package(nlohmann_json 3.11 QUIET)
 if(nlohmann_json_FOUND)
-  add_library(wolfpack_json STATIC src/params/reader.cpp)
-  add_library(wolfpack::json ALIAS wolfpack_json)
-  set_target_properties(wolfpack_json PROPERTIES EXPORT_NAME json POSITION_INDEPENDENT_CODE ON)
+  wolfpack_compiled_library(wolfpack_json json src/params/reader.cpp)
   target_link_libraries(wolfpack_json PUBLIC wolfpack nlohmann_json::nlohmann_json)
-  if(PROJECT_IS_TOP_LEVEL)
-    target_compile_options(wolfpack_json PRIVATE -Wall -Wextra -Wpedantic -Werror)
-  endif()
-  if(WOLFPACK_SANITIZE)  # as wolfpack::ceres below
-    target_compile_options(wolfpack_json PRIVATE ${WOLFPACK_SANITIZE_FLAGS})
-  endif()
   if(WOLFPACK_FUZZ)  # the reader is what params_fuzz fuzzes: instrumented and covered like the harness
     target_compile_options(wolfpack_json PRIVATE -fsanitize=fuzzer-no-link,address,undefined
                                                  -fno-sanitize-recover=all -fno-omit-frame-pointer)
@@ -138,19 +130,8 @@ endif()
 # Problem. The firmware-safe core above stays header-only.
 find_package(Ceres 2.1 QUIET)
 if(Ceres_FOUND)
-  add_library(wolfpack_ceres STATIC src/solver/ceres/engine_core.cpp)
-  add_library(wolfpack::ceres ALIAS wolfpack_ceres)
-  set_target_properties(wolfpack_ceres PROPERTIES EXPORT_NAME ceres POSITION_INDEPENDENT_CODE ON)
+  wolfpack_compiled_library(wolfpack_ceres ceres src/solver/ceres/engine_core.cpp)
   target_link_libraries(wolfpack_ceres PUBLIC wolfpack wolfpack_motion wolfpack_diagnostics Ceres::ceres)
-  if(PROJECT_IS_TOP_LEVEL)
-    target_compile_options(wolfpack_ceres PRIVATE -Wall -Wextra -Wpedantic -Werror)
-  endif()
-  # Instrumented like the tests that link it (tests/CMakeLists.txt): its mutex, thread and mirror are
-  # what ThreadSanitizer checks, and Eigen's heap layout must match across the two (ASan).
-  if(WOLFPACK_SANITIZE)
-    target_compile_options(wolfpack_ceres PRIVATE ${WOLFPACK_SANITIZE_FLAGS})
-    target_compile_definitions(wolfpack_ceres PRIVATE EIGEN_MALLOC_ALREADY_ALIGNED=1)
-  endif()
 endif()
 
 # --- install + export ---
