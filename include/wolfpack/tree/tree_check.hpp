@@ -16,8 +16,9 @@
 //
 // How: check() copies what it reads of each node — its links, its blocks' storage, uses and serials —
 // into plain records (detail::CheckInput), one short loop per node type, and detail::checkRecords()
-// verifies the records without types. Verifying through the typed visitors instead instantiated a
-// lambda per (factor kind × owner type) and cost hello_wolfpack.cpp 1.8 s of its 16.7 s at -O2.
+// verifies the records without types: a plain function, so that wolfpack::diagnostics compiles it
+// once (tree/detail/diagnostics_inline.hpp) — compiled in the TU, the check cost hello_wolfpack.cpp
+// 1.8 s of its 16.7 s at -O2, typed visitors or records alike.
 #pragma once
 
 #include <wolfpack/tree/detail/diagnostics_inline.hpp>
