@@ -206,6 +206,43 @@ TEST_CASE("Eigen back-end: its parameters from JSON, Ceres-only keys refused by 
   CHECK(error.find("/solver/linear_solver: unknown key") != std::string::npos);
 }
 
+TEST_CASE("Eigen back-end: a Ceres Problem's parameters moved to it, the shared options and nothing else",
+          "[solver][eigen][docs]") {
+  // doc-snippet: include/wolfpack/solver/solver_options.hpp
+  ceres_backend::BackendParams c;
+  eigen_backend::Params e;
+  static_cast<solver::TrustRegionOptions&>(e) = c;   // the shared five, nothing of Ceres' own
+  // doc-snippet-end
+  CHECK(e.max_iterations == c.max_iterations);
+  c.max_iterations = 7;
+  c.function_tolerance = 1e-3;
+  c.gradient_tolerance = 1e-4;
+  c.parameter_tolerance = 1e-5;
+  c.initial_trust_region_radius = 1e9;
+  c.linear_solver = ceres_backend::LinearSolver::kDenseQr;
+  static_cast<solver::TrustRegionOptions&>(e) = c;
+  CHECK(e.max_iterations == 7);
+  CHECK(e.function_tolerance == 1e-3);
+  CHECK(e.gradient_tolerance == 1e-4);
+  CHECK(e.parameter_tolerance == 1e-5);
+  CHECK(e.initial_trust_region_radius == 1e9);
+
+  // withBackend (problem_params.hpp): every field of the Problem's parameters but the back-end's.
+  Ceres::Params p = hello::params<Ceres>(/*estimate_extrinsics=*/true);
+  p.manager.window = 7;
+  p.prune_empty_parents = true;
+  const OnEigen::Params q = withBackend<EigenBackend>(p, e);
+  CHECK(q.manager.window == 7);
+  CHECK(q.prune_empty_parents);
+  CHECK(q.map.size() == p.map.size());
+  CHECK(q.first_frame.mode == p.first_frame.mode);
+  CHECK(q.first_frame.blocks.size() == p.first_frame.blocks.size());
+  CHECK(std::get<0>(q.sensors).static_params.size() == std::get<0>(p.sensors).static_params.size());
+  CHECK(q.backend.max_iterations == 7);
+  OnEigen est(q);  // a valid Problem
+  CHECK(est.tree().numFrames() == 0);
+}
+
 TEST_CASE("Eigen back-end: the header's minimal use", "[solver][eigen][docs]") {
   const Setup s{};
   const OnEigen::Params params = paramsFor<OnEigen>(s);

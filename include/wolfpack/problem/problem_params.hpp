@@ -29,6 +29,7 @@
 #include <optional>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 namespace wolfpack {
@@ -119,5 +120,14 @@ struct ProblemParams {
   std::vector<InitialLandmark> map;
   bool prune_empty_parents = false;
 };
+
+/// The same parameters for a Problem that differs only in its back-end: every field but `backend`,
+/// which is given (one composition tried on two back-ends reads one file). A field added to
+/// ProblemParams and not copied here is a -Wmissing-field-initializers error.
+template <class NewBackend, class C, class Manager, class Backend>
+ProblemParams<C, Manager, NewBackend> withBackend(const ProblemParams<C, Manager, Backend>& p,
+                                                  typename NewBackend::Params backend) {
+  return {p.first_frame, p.sensors, p.processors, p.manager, std::move(backend), p.map, p.prune_empty_parents};
+}
 
 }  // namespace wolfpack

@@ -7,12 +7,12 @@
 
 #include <wolfpack/params/reader.hpp>
 #include <wolfpack/params/rules.hpp>
+#include <wolfpack/solver/solver_options.hpp>
 
 namespace wolfpack::solver {
 
-/// Reads the shared keys into any options struct that has them (the back-ends' Params).
-template <class P>
-void readSharedOptions(params::Reader& r, P& p) {
+/// Reads the shared keys into a back-end's Params (its TrustRegionOptions base).
+inline void readSharedOptions(params::Reader& r, TrustRegionOptions& p) {
   // Values that would make every solve fail or do nothing are refused here, with their path: a
   // relative tolerance above 0.1 ends each solve at its first iteration, a trust region below 1e-4
   // crawls (the damping is diag(JᵀJ)/radius) and Ceres' own bounds are [1e-32, 1e16].

@@ -12,6 +12,8 @@
 //   std::string_view n = ceres_backend::nameOf(p.linear_solver);   // "dense_schur"
 #pragma once
 
+#include <wolfpack/solver/solver_options.hpp>
+
 #include <array>
 #include <string_view>
 #include <utility>
@@ -42,19 +44,11 @@ constexpr std::string_view nameIn(const std::array<std::pair<std::string_view, E
 constexpr std::string_view nameOf(LinearSolver s) { return detail::nameIn(kLinearSolverNames, s); }
 constexpr std::string_view nameOf(TrustRegion s) { return detail::nameIn(kTrustRegionNames, s); }
 
-struct BackendParams {
-  int max_iterations = 20;
-  double function_tolerance = 1e-8;
-  double gradient_tolerance = 1e-10;
-  double parameter_tolerance = 1e-8;
+/// Ceres' options: the shared trust-region ones (solver/solver_options.hpp) and Ceres' own.
+struct BackendParams : solver::TrustRegionOptions {
   double max_solver_time = 1e6;  // [s]
   LinearSolver linear_solver = LinearSolver::kSparseNormalCholesky;  // on SuiteSparse
   TrustRegion trust_region = TrustRegion::kLevenbergMarquardt;
-  // Ceres' default. A warm-started incremental solve wants it large (1e8 and up): the damping is
-  // diag(JᵀJ)/radius, and a stiff prior or bias random walk makes that diagonal huge along
-  // directions the data constrain weakly, so a small radius crawls along them (measured:
-  // imu_gnss, its README).
-  double initial_trust_region_radius = 1e4;
   int num_threads = 1;
   bool threaded = false;  // solve on the back-end's own thread (startSolve/poll)
   bool check_gradients = false;  // Ceres compares every Jacobian with finite differences (slow; debugging)

@@ -40,6 +40,7 @@
 #include <wolfpack/meta/type_list.hpp>
 #include <wolfpack/problem/marginalization.hpp>
 #include <wolfpack/solver/solve_report.hpp>
+#include <wolfpack/solver/solver_options.hpp>
 #include <wolfpack/tree/nodes.hpp>
 
 #include <Eigen/Core>
@@ -60,14 +61,9 @@
 namespace wolfpack {
 namespace eigen_backend {
 
-/// The solver's options; their names and meaning are CeresBackend's (solver/ceres/backend_params.hpp).
-struct Params {
-  int max_iterations = 20;
-  double function_tolerance = 1e-8;   // stop when a step changes the cost by less than this, relatively
-  double gradient_tolerance = 1e-10;  // stop when max |g| is below this
-  double parameter_tolerance = 1e-8;  // stop when |δ| < this · (|x| + this)
-  double initial_trust_region_radius = 1e4;
-};
+/// The solver's options: the trust-region ones every back-end shares (solver/solver_options.hpp),
+/// named and meant as CeresBackend's; a type of its own so that its JSON reader is found by ADL here.
+struct Params : solver::TrustRegionOptions {};
 
 namespace detail {
 
