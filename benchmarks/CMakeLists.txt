@@ -12,8 +12,11 @@ wolfpack_add_benchmark(motion_bench motion_bench_imu.cpp motion_bench_odom.cpp m
                        motion_bench_combined.cpp)
 # The IMU's benchmarks again, linking wolfpack::motion: a desktop TU's path, the model's code compiled
 # in the library and called from here (motion_bench is header-only, as the firmware compiles it).
+# Only the rows whose code the library holds, without flop counts (motion_bench.hpp): the others
+# compiled its header-only code again, 58 of the release build's CPU seconds.
 wolfpack_add_benchmark(motion_bench_linked motion_bench_imu.cpp motion_bench_factor.cpp motion_bench_combined.cpp)
 target_link_libraries(motion_bench_linked PRIVATE wolfpack::motion)
+target_compile_definitions(motion_bench_linked PRIVATE WOLFPACK_BENCH_LIBRARY_ROWS)
 # The whole Problem: IMU + absolute pose on the Ceres back-end; it shares tests/problem/imu_pose.hpp's
 # simulation and tests/support's counting allocator with the tests.
 if(TARGET wolfpack::ceres AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/problem_bench.cpp)

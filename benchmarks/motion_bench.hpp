@@ -50,6 +50,15 @@ namespace wolfpack::bench {
 
 using motion::Track;
 
+// motion_bench_linked (benchmarks/CMakeLists.txt) defines WOLFPACK_BENCH_LIBRARY_ROWS: it compiles only the
+// rows whose code wolfpack::motion holds and counts no flops (motion_bench prints them), since anything
+// else would compile motion_bench's header-only code a second time.
+#ifdef WOLFPACK_BENCH_LIBRARY_ROWS
+inline constexpr bool kCountFlops = false;
+#else
+inline constexpr bool kCountFlops = true;
+#endif
+
 constexpr std::size_t kSamples = 1'000'000;
 constexpr std::size_t kCapacity = 1000;  // 5 s of IMU at 200 Hz between keyframes
 
@@ -175,8 +184,9 @@ using Pre = motion::Preintegrator<M, S, kCapacity, kTrack>;
 template <template <class> class M, Track kTrack, class Data, class Make>
 void runModelStream(benchmark::State& state, Make make, const Stream<Data>& stream,
                     const typename M<double>::Calib& calib) {
-  runStream<Pre<M, double, kTrack>>(state, make(double{}), stream, calib,
-                                    flopsPerSample<M, kTrack>(make(Counted{}), stream, calib.template cast<Counted>()));
+  double flop = 0;
+  if constexpr (kCountFlops) flop = flopsPerSample<M, kTrack>(make(Counted{}), stream, calib.template cast<Counted>());
+  runStream<Pre<M, double, kTrack>>(state, make(double{}), stream, calib, flop);
 }
 
 /// The IMU without its fused steps: the pre-integrator falls back to referenceStep (dense products).
@@ -241,7 +251,8 @@ void runImuFactor(benchmark::State& state) {
   const FactorInputs in;  // a combined model's delta is the plain one's, bit for bit
   typename F::J_res_state J_xi, J_xj;
   typename F::J_res_calib J_ci, J_cj;
-  {  // the arithmetic of one call, on Counted
+  double flop = 0;
+  if constexpr (kCountFlops) {  // the arithmetic of one call, on Counted
     using FC = motion::MotionFactor<M<Counted>>;
     const FC fc = f.cast(M<Counted>(imuModel<Counted>()));
     typename FC::J_res_state Jc_xi, Jc_xj;
@@ -251,8 +262,8 @@ void runImuFactor(benchmark::State& state) {
     bench::flops() = 0;
     if (kJac) benchmark::DoNotOptimize(fc.residual(xi, xj, bi, bj, &Jc_xi, &Jc_xj, &Jc_ci, &Jc_cj));
     else benchmark::DoNotOptimize(fc.residual(xi, xj, bi, bj));
+    flop = double(bench::flops());
   }
-  const double flop = double(bench::flops());
   int i = 0;
   for (auto _ : state) {
     const int k = i++ & 15;

@@ -28,12 +28,15 @@ void FactorImu(benchmark::State& state) {
 void QueryImuLast(benchmark::State& state) {
   const ImuPre& pre = fullImuBuffer();
   const FactorInputs in(pre);
+  double flop = 0;
+#ifndef WOLFPACK_BENCH_LIBRARY_ROWS
   const motion::Imu<Counted> model = imuModel<Counted>();
   const auto D = pre.delta().cast<Counted>();
   const auto x0 = in.x_i[0].cast<Counted>();
   bench::flops() = 0;
   benchmark::DoNotOptimize(model.plus(x0, D, Counted(pre.duration())));  // what state(x) computes
-  const double flop = double(bench::flops());
+  flop = double(bench::flops());
+#endif
   int i = 0;
   for (auto _ : state) {
     auto x = pre.state(in.x_i[i++ & 15]);

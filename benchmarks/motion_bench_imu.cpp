@@ -13,6 +13,7 @@ using namespace wolfpack;
 using namespace wolfpack::bench;
 using motion::Track;
 
+#ifndef WOLFPACK_BENCH_LIBRARY_ROWS  // float, the generic pipeline and the baseline: header-only code
 const Stream<Eigen::Matrix<float, 6, 1>>& imuStreamFloat() {
   static const auto s = [] {
     Stream<Eigen::Matrix<float, 6, 1>> f;
@@ -25,6 +26,7 @@ const Stream<Eigen::Matrix<float, 6, 1>>& imuStreamFloat() {
 }
 
 static_assert(!motion::HasFusedStep<ImuGeneric<double>> && motion::HasFusedStep<motion::Imu<double>>);
+#endif
 
 template <Track kTrack>
 void StreamImu(benchmark::State& s) {
@@ -35,6 +37,7 @@ void StreamImuBodyFrame(benchmark::State& s) {
   runModelStream<motion::Imu, kTrack>(s, [](auto x) { return imuModel<decltype(x)>(false); }, imuStream(),
                                       imuBias<double>());
 }
+#ifndef WOLFPACK_BENCH_LIBRARY_ROWS
 template <Track kTrack>
 void StreamImuFloat(benchmark::State& s) {
   runStream<Pre<motion::Imu, float, kTrack>>(s, imuModel<float>(), imuStreamFloat(), imuBias<float>());
@@ -97,6 +100,7 @@ void StreamImuDense15Heap(benchmark::State& state) {
   state.counters["per_sample"] = benchmark::Counter(double(kSamples), benchmark::Counter::kIsIterationInvariantRate |
                                                                           benchmark::Counter::kInvert);
 }
+#endif
 
 [[maybe_unused]] const bool registered = [] {
   using benchmark::RegisterBenchmark;
@@ -105,10 +109,12 @@ void StreamImuDense15Heap(benchmark::State& state) {
   RegisterBenchmark("stream/imu/delta/double", StreamImu<Track::kDelta>)->Unit(ms);
   RegisterBenchmark("stream/imu/delta_calib/double", StreamImu<Track::kDeltaCalib>)->Unit(ms);
   RegisterBenchmark("stream/imu_body_frame/all/double", StreamImuBodyFrame<Track::kAll>)->Unit(ms);
+#ifndef WOLFPACK_BENCH_LIBRARY_ROWS
   RegisterBenchmark("stream/imu/all/float", StreamImuFloat<Track::kAll>)->Unit(ms);
   RegisterBenchmark("stream/imu/delta/float", StreamImuFloat<Track::kDelta>)->Unit(ms);
   RegisterBenchmark("stream/imu_generic/all/double", StreamImuGeneric<Track::kAll>)->Unit(ms);
   RegisterBenchmark("stream/imu_dense15_heap/all/double", StreamImuDense15Heap)->Unit(ms);
+#endif
   return true;
 }();
 
