@@ -91,6 +91,21 @@ std::vector<Row> readCsvWithHeader(const std::string& path, const std::string& h
 }
 
 /// The IMU in base_link: (acc, gyro) = R_base_imu (acc, gyro)_imu.
+/// The rotation taking unit vector a to unit vector b: Eigen's Quaternion::FromTwoVectors without its
+/// JacobiSVD (2.3 s of this example's compile for the antiparallel case, here an axis ⟂ a).
+inline Eigen::Quaterniond rotationBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const double c = a.dot(b);
+  if (c < -1.0 + 1e-12) {  // a ≈ −b: a half turn about any axis perpendicular to a
+    Eigen::Index k = 0;
+    a.cwiseAbs().minCoeff(&k);
+    const Eigen::Vector3d axis = a.cross(Eigen::Vector3d::Unit(k)).normalized();
+    return Eigen::Quaterniond(0.0, axis.x(), axis.y(), axis.z());
+  }
+  const double s = std::sqrt(2.0 * (1.0 + c));  // |q| = 1: w = cos(θ/2) = s/2, v = (a × b)/s
+  const Eigen::Vector3d v = a.cross(b) / s;
+  return Eigen::Quaterniond(0.5 * s, v.x(), v.y(), v.z());
+}
+
 inline std::vector<ImuSample> readImu(const std::string& path) {
   const Eigen::Matrix3d R = rotationBaseImu();
   return readCsvWithHeader<7, ImuSample>(path, "t_s,wx_rad_s,wy_rad_s,wz_rad_s,ax_m_s2,ay_m_s2,az_m_s2",
@@ -172,7 +187,7 @@ inline Inputs planetaryRover(const std::string& dir, const RoverOptions& opt = {
   for (const auto& x : in.fixes)
     if (x.t < in.fixes.front().t + Duration::fromSeconds(1.0)) p0 += x.p, ++m;
   p0 /= static_cast<double>(m);
-  const Eigen::Quaterniond tilt = Eigen::Quaterniond::FromTwoVectors(f.normalized(), Eigen::Vector3d::UnitZ());
+  const Eigen::Quaterniond tilt = rover::rotationBetween(f.normalized(), Eigen::Vector3d::UnitZ());
   const double yaw = rover::initialYaw(in.imu, gnss, offset, w.z(), opt.yaw_seconds);
   io::EurocState x0;
   x0.t = in.imu.front().t;

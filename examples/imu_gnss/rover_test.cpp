@@ -9,10 +9,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
 
 using namespace wolfpack;
 namespace ig = wolfpack::examples::imu_gnss;
@@ -48,6 +50,28 @@ TEST_CASE("imu_gnss rover: malformed IMU lines are reported with file and line",
   CHECK(readError(header + "0.01,0,0,0,0,0,-9.8\n0.005,0,0,0,0,0,-9.8\n").find(":3: time stamp 0.005 does not increase") != std::string::npos);
   CHECK(readError("t,a,b\n").find("wolfpack_rover_imu.csv:1: expected the header") != std::string::npos);
   CHECK(readError(header + "0,1,2,3,4,5,6\n").empty());
+}
+
+TEST_CASE("imu_gnss rover: the rotation between two directions (the first frame's tilt)", "[example][imu_gnss][rover]") {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n;
+  auto unit = [&] { return Eigen::Vector3d(n(rng), n(rng), n(rng)).normalized(); };
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::Vector3d a = unit(), b = k < 100 ? unit() : Eigen::Vector3d(-a + 1e-7 * unit()).normalized();
+    const Eigen::Quaterniond q = ig::rover::rotationBetween(a, b);
+    CHECK(std::abs(q.norm() - 1.0) < 1e-12);
+    CHECK((q * a - b).norm() < 1e-6);
+    // The smallest such rotation: its angle is the angle between a and b, its axis ⟂ both.
+    const double angle = 2.0 * std::atan2(q.vec().norm(), q.w());
+    CHECK(std::abs(angle - std::acos(std::clamp(a.dot(b), -1.0, 1.0))) < 1e-6);
+    CHECK(std::abs(q.vec().dot(a)) < 1e-6);
+  }
+  for (const Eigen::Vector3d& a : {Eigen::Vector3d::UnitZ().eval(), Eigen::Vector3d(1, 2, 3).normalized().eval()}) {
+    const Eigen::Quaterniond q = ig::rover::rotationBetween(a, -a);  // exactly opposite: a half turn
+    CHECK(std::abs(q.norm() - 1.0) < 1e-12);
+    CHECK((q * a + a).norm() < 1e-12);
+    CHECK(ig::rover::rotationBetween(a, a).angularDistance(Eigen::Quaterniond::Identity()) < 1e-12);
+  }
 }
 
 TEST_CASE("imu_gnss rover: inputs, axes and the first frame from the data", "[example][imu_gnss][rover]") {
