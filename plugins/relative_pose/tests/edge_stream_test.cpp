@@ -75,7 +75,26 @@ void checkInverted() {
   }
 }
 
+// An edge's covariances are the inverses of what they invert: Λ⁻¹ Λ = I and (WᵀW)⁻¹ WᵀW = I.
+template <class Space>
+void checkCovariances() {
+  using Mat = Eigen::Matrix<double, pg::Graph<Space>::kInfo, pg::Graph<Space>::kInfo>;
+  std::mt19937 rng(7);
+  for (int k = 0; k < 50; ++k) {
+    const auto e = randomEdge<Space>(rng, 0, 1);
+    const Mat W = pg::residualSqrtInformation(e);
+    CHECK((pg::informationInverse(e) * e.information - Mat::Identity()).norm() < 1e-9);
+    CHECK((pg::residualCovariance(e) * (W.transpose() * W) - Mat::Identity()).norm() < 1e-9);
+    CHECK(pg::measurementOf<Space>(e).covariance == pg::residualCovariance(e));
+  }
+}
+
 }  // namespace
+
+TEST_CASE("pose graph stream: an edge's covariances invert its information", "[pose_graph][stream]") {
+  SECTION("2D") { checkCovariances<Space2d>(); }
+  SECTION("3D") { checkCovariances<Space3d>(); }
+}
 
 TEST_CASE("pose graph stream: an edge turned around costs the same to first order", "[pose_graph][stream]") {
   SECTION("2D") { checkInverted<Space2d>(); }

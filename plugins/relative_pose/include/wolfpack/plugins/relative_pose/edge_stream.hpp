@@ -113,11 +113,10 @@ using LoopEdgeCloser = LoopCloser<"loop_edges", LoopEdgePolicy<Space>>;
 /// An edge's measurement with the covariance whose RelativePose factor costs g2o's χ² term.
 template <class Space>
 EdgeMeasurement<Space> measurementOf(const typename Graph<Space>::Edge& e) {
-  const auto W = residualSqrtInformation(e);
   EdgeMeasurement<Space> m;
   m.z_p = e.z_p;
   m.R_z = e.R_z;
-  m.covariance = (W.transpose() * W).inverse();
+  m.covariance = residualCovariance(e);  // (WᵀW)⁻¹, W = residualSqrtInformation(e)
   return m;
 }
 

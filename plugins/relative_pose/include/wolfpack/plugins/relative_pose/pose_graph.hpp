@@ -181,6 +181,13 @@ std::pair<double, double> isotropicWeights(const Eigen::Matrix<double, kInfo, kI
   }
 }
 
+/// Λ⁻¹, g2o's covariance of an edge, by Cholesky (Λ is positive definite: io::readG2o checks it).
+template <class Edge>
+auto informationInverse(const Edge& e) {
+  using Mat = Eigen::Matrix<double, Edge::kInfo, Edge::kInfo>;
+  return Mat(Eigen::LLT<Mat>(e.information).solve(Mat::Identity()));
+}
+
 /// W with ‖W e_w‖² = g2o's e_gᵀ Λ e_g for RelativePose's error e_w: W = Lᵀ B (Λ = L Lᵀ),
 /// e_g = B e_w, B = blockdiag(R_zᵀ, c), c = 1 in 2D, ½ in 3D (g2o's quaternion vector, to second order).
 template <class Edge>
@@ -193,6 +200,19 @@ auto residualSqrtInformation(const Edge& e) {
   B.template bottomRightCorner<n - d, n - d>().setIdentity();
   if constexpr (d == 3) B.template bottomRightCorner<3, 3>() *= 0.5;
   return Mat(Lt * B);
+}
+
+/// (WᵀW)⁻¹ for residualSqrtInformation's W: B⁻¹ Λ⁻¹ B⁻ᵀ, Λ⁻¹ by the Cholesky factor it already
+/// computes (a general 6×6 inverse instantiates an LU: ~2 s of each 3D TU's compile).
+template <class Edge>
+auto residualCovariance(const Edge& e) {
+  constexpr int n = Edge::kInfo, d = Edge::kDim;
+  using Mat = Eigen::Matrix<double, n, n>;
+  Mat B_inv = Mat::Zero();
+  B_inv.template topLeftCorner<d, d>() = e.R_z.rotation();
+  B_inv.template bottomRightCorner<n - d, n - d>().setIdentity();
+  if constexpr (d == 3) B_inv.template bottomRightCorner<3, 3>() *= 2.0;
+  return Mat(B_inv * informationInverse(e) * B_inv.transpose());
 }
 
 /// The typed graph of a g2o file of Space's dimension; std::invalid_argument if it is the other
@@ -381,8 +401,7 @@ Solution<Space> solve(const Graph<Space>& g, const std::vector<Pose<Space>>& ini
     auto cap = tree.template addCapture<0>(fj, tree.frame(fj)->t);
     Eigen::VectorXd z(d + KeyGroup<key::O, Space>::kTangentDim);
     z << e.z_p, e.R_z.log();
-    const Eigen::MatrixXd info = e.information;
-    auto feat = tree.addFeature(tree.ref(cap), z, Eigen::MatrixXd(info.inverse()));
+    auto feat = tree.addFeature(tree.ref(cap), z, Eigen::MatrixXd(informationInverse(e)));
     if (objective == Objective::kIsotropic) {
       tree.template addFactor<0>(feat, ChordalRelativePose<Space>(e.z_p, e.R_z, std::sqrt(e.tau), std::sqrt(e.kappa)),
                                  {.frames = {fi, fj}});
