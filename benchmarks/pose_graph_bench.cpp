@@ -13,6 +13,8 @@
 #include <wolfpack/io/g2o.hpp>
 #include <wolfpack/plugins/relative_pose/pose_graph.hpp>
 
+#include "../examples/pose_graph/pose_graph_instances.hpp"  // compiled in pose_graph_run.cpp
+
 #include <benchmark/benchmark.h>
 #include <ceres/autodiff_cost_function.h>
 #include <ceres/manifold.h>

@@ -3,6 +3,8 @@
 // 2D and 3D, instantiated in this TU only.
 #include "pose_graph_run.hpp"
 
+#include "pose_graph_instances.hpp"  // fromG2o, g2oChi2: compiled in pose_graph_run.cpp
+
 #include <wolfpack/io/g2o.hpp>
 #include <wolfpack/plugins/odometry/odometry.hpp>
 #include <wolfpack/plugins/relative_pose/edge_stream.hpp>

@@ -1,11 +1,19 @@
-// The one TU that instantiates the pose-graph solve (2D and 3D): see pose_graph_run.hpp.
+// The one TU that instantiates the pose-graph solve (2D and 3D): see pose_graph_run.hpp, and
+// pose_graph_instances.hpp for the functions the tests and the benchmark call from here.
 #include "pose_graph_run.hpp"
+
+#include "pose_graph_instances.hpp"
 
 #include <wolfpack/io/g2o.hpp>
 #include <wolfpack/plugins/relative_pose/pose_graph.hpp>
 
 #include <chrono>
 #include <filesystem>
+
+namespace wolfpack::pose_graph {
+WOLFPACK_POSE_GRAPH_INSTANCES(, Space2d)
+WOLFPACK_POSE_GRAPH_INSTANCES(, Space3d)
+}  // namespace wolfpack::pose_graph
 
 namespace wolfpack::examples::pose_graph {
 namespace pg = wolfpack::pose_graph;

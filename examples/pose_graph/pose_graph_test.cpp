@@ -10,6 +10,8 @@
 #include <wolfpack/io/g2o.hpp>
 #include <wolfpack/plugins/relative_pose/pose_graph.hpp>
 
+#include "pose_graph_instances.hpp"  // compiled in pose_graph_run.cpp
+
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -156,11 +156,14 @@ std::vector<std::pair<int, int>> spanningTree(const Graph<Space>& g) {
 }
 
 // Solves H x = b for every column of b with vertex 0's rows and columns removed (its value given,
-// folded into b by the caller); H sparse symmetric positive definite.
-inline Eigen::MatrixXd solveReduced(const std::vector<Eigen::Triplet<double>>& H_entries, int n, const Eigen::MatrixXd& b) {
-  Eigen::SparseMatrix<double> H(n, n);
+// folded into b by the caller); H sparse symmetric positive definite. A template, so that only a TU
+// that initializes a graph compiles the sparse factorization (not every one that includes this).
+template <class S>
+Eigen::Matrix<S, -1, -1> solveReduced(const std::vector<Eigen::Triplet<S>>& H_entries, int n,
+                                      const Eigen::Matrix<S, -1, -1>& b) {
+  Eigen::SparseMatrix<S> H(n, n);
   H.setFromTriplets(H_entries.begin(), H_entries.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(H);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<S>> ldlt(H);
   if (ldlt.info() != Eigen::Success) throw std::runtime_error("pose_graph::chordalInit: the linear system is singular");
   return ldlt.solve(b);
 }
