@@ -4,7 +4,7 @@
 #include "imu_gnss.hpp"
 #include "imu_gnss_run.hpp"
 
-#include <wolfpack/params/load.hpp>
+#include <wolfpack/params/reader.hpp>
 #include <wolfpack/problem/problem_json.hpp>
 #include <wolfpack/solver/ceres/backend_params_json.hpp>
 #include <wolfpack/tree/tree_dot.hpp>
@@ -15,7 +15,6 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <iterator>
 #include <numeric>
 #include <ostream>
 #include <random>
@@ -280,15 +279,15 @@ Estimator::Params loadParams(const std::string& path) { return loadProblemParams
 
 motion::ImuParams<double> imuModel(const std::string& params_path, motion::ImuParams<double> dataset,
                                    std::vector<std::string>* from_params) {
-  std::ifstream file(params_path);
-  const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  const nlohmann::json doc = params::parse(text, params_path);
-  const nlohmann::json::json_pointer at("/sensors/imu/processors/imu_preintegrator/model");
-  if (!doc.contains(at)) return dataset;
-  params::Reader model(doc.at(at));
-  readParams(model, dataset);  // motion::readParams (problem_json.hpp): each key it names, over the data's figure
-  if (from_params)
-    for (const auto& item : doc.at(at).items()) from_params->push_back(item.key());
+  // /sensors/imu/processors/imu_preintegrator/model, walked with the compiled reader (params/reader.hpp:
+  // this TU then compiles none of nlohmann-json).
+  params::Reader node = params::Reader::fromFile(params_path);
+  for (const char* key : {"sensors", "imu", "processors", "imu_preintegrator", "model"}) {
+    if (!node.has(key)) return dataset;
+    node = node.child(key);
+  }
+  readParams(node, dataset);  // motion::readParams (problem_json.hpp): each key it names, over the data's figure
+  if (from_params) *from_params = node.keys();
   return dataset;
 }
 
