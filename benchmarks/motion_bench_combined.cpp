@@ -18,7 +18,6 @@ template <class S>
 using ImuGenericCombined = motion::Combined<ImuGeneric<S>>;
 static_assert(!motion::HasFusedCombinedStep<ImuGenericCombined<double>> &&
               motion::HasFusedCombinedStep<motion::ImuCombined<double>>);
-
 #endif
 
 void StreamImuCombined(benchmark::State& s) {
