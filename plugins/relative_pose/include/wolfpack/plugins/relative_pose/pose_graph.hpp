@@ -191,30 +191,35 @@ auto informationInverse(const Edge& e) {
   return Mat(Eigen::LLT<Mat>(e.information).solve(Mat::Identity()));
 }
 
-/// W with ‖W e_w‖² = g2o's e_gᵀ Λ e_g for RelativePose's error e_w: W = Lᵀ B (Λ = L Lᵀ),
-/// e_g = B e_w, B = blockdiag(R_zᵀ, c), c = 1 in 2D, ½ in 3D (g2o's quaternion vector, to second order).
+namespace detail {
+// g2o's error in RelativePose's error frame: e_g = B e_w, B = blockdiag(R_zᵀ, c I), c = 1 in 2D, ½ in
+// 3D (g2o's quaternion vector, to second order); with `inverse`, B⁻¹ = blockdiag(R_z, I / c).
+template <class Edge>
+Eigen::Matrix<double, Edge::kInfo, Edge::kInfo> errorFrame(const Edge& e, bool inverse) {
+  constexpr int n = Edge::kInfo, d = Edge::kDim;
+  Eigen::Matrix<double, n, n> B = Eigen::Matrix<double, n, n>::Zero();
+  B.template topLeftCorner<d, d>() = inverse ? e.R_z.rotation() : e.R_z.rotation().transpose();
+  B.template bottomRightCorner<n - d, n - d>().setIdentity();
+  if constexpr (d == 3) B.template bottomRightCorner<3, 3>() *= inverse ? 2.0 : 0.5;
+  return B;
+}
+}  // namespace detail
+
+/// W with ‖W e_w‖² = g2o's e_gᵀ Λ e_g for RelativePose's error e_w: W = Lᵀ B (Λ = L Lᵀ, B =
+/// detail::errorFrame).
 template <class Edge>
 auto residualSqrtInformation(const Edge& e) {
-  constexpr int n = Edge::kInfo, d = Edge::kDim;
-  using Mat = Eigen::Matrix<double, n, n>;
+  using Mat = Eigen::Matrix<double, Edge::kInfo, Edge::kInfo>;
   const Mat Lt = Eigen::LLT<Mat>(e.information).matrixU();
-  Mat B = Mat::Zero();
-  B.template topLeftCorner<d, d>() = e.R_z.rotation().transpose();
-  B.template bottomRightCorner<n - d, n - d>().setIdentity();
-  if constexpr (d == 3) B.template bottomRightCorner<3, 3>() *= 0.5;
-  return Mat(Lt * B);
+  return Mat(Lt * detail::errorFrame(e, false));
 }
 
-/// (WᵀW)⁻¹ for residualSqrtInformation's W: B⁻¹ Λ⁻¹ B⁻ᵀ, Λ⁻¹ by the Cholesky factor it already
-/// computes (a general 6×6 inverse instantiates an LU: ~2 s of each 3D TU's compile).
+/// (WᵀW)⁻¹ for residualSqrtInformation's W: B⁻¹ Λ⁻¹ B⁻ᵀ, Λ⁻¹ by Cholesky (a general 6×6 inverse
+/// instantiates an LU: ~2 s of each 3D TU's compile).
 template <class Edge>
 auto residualCovariance(const Edge& e) {
-  constexpr int n = Edge::kInfo, d = Edge::kDim;
-  using Mat = Eigen::Matrix<double, n, n>;
-  Mat B_inv = Mat::Zero();
-  B_inv.template topLeftCorner<d, d>() = e.R_z.rotation();
-  B_inv.template bottomRightCorner<n - d, n - d>().setIdentity();
-  if constexpr (d == 3) B_inv.template bottomRightCorner<3, 3>() *= 2.0;
+  using Mat = Eigen::Matrix<double, Edge::kInfo, Edge::kInfo>;
+  const Mat B_inv = detail::errorFrame(e, true);
   return Mat(B_inv * informationInverse(e) * B_inv.transpose());
 }
 
