@@ -109,6 +109,14 @@ wolfpack_compiled_library(wolfpack_diagnostics diagnostics src/problem/diagnosti
 target_link_libraries(wolfpack_diagnostics PUBLIC wolfpack)
 target_compile_definitions(wolfpack_diagnostics INTERFACE WOLFPACK_DIAGNOSTICS_PRECOMPILED)
 
+# --- wolfpack::io: the dataset readers and trajectory writers of io/, compiled once ---
+# (io/detail/io_inline.hpp) A target that links it gets WOLFPACK_IO_PRECOMPILED (INTERFACE), under
+# which the io/ headers only declare their readers and writers: a TU that reads a g2o file no longer
+# compiles the reader (readG2o + writeG2o: 6.6 s at -O3). Header-only use defines them inline.
+wolfpack_compiled_library(wolfpack_io io src/io/io.cpp)
+target_link_libraries(wolfpack_io PUBLIC wolfpack)
+target_compile_definitions(wolfpack_io INTERFACE WOLFPACK_IO_PRECOMPILED)
+
 # --- wolfpack::json: params/ (nlohmann-json) ---
 # A compiled library: params::Reader's walk of the document (src/params/reader.cpp) is compiled once
 # here, so that a TU reading a Problem's parameters neither includes nor instantiates nlohmann-json
@@ -135,7 +143,7 @@ if(Ceres_FOUND)
 endif()
 
 # --- install + export ---
-set(_wolfpack_targets wolfpack wolfpack_motion wolfpack_diagnostics)
+set(_wolfpack_targets wolfpack wolfpack_motion wolfpack_diagnostics wolfpack_io)
 if(TARGET wolfpack_json)
   list(APPEND _wolfpack_targets wolfpack_json)
 endif()

@@ -32,7 +32,8 @@ endif()
 # inputs through the fixed-capacity back-end (solver/tiny/).
 if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
   add_library(imu_gnss_estimator STATIC imu_gnss/imu_gnss_estimator.cpp imu_gnss/imu_gnss_eigen.cpp imu_gnss/imu_gnss_tiny.cpp)
-  target_link_libraries(imu_gnss_estimator PUBLIC wolfpack::ceres wolfpack::json wolfpack::plugin_imu wolfpack::plugin_gnss)
+  target_link_libraries(imu_gnss_estimator PUBLIC wolfpack::ceres wolfpack::json wolfpack::io wolfpack::plugin_imu
+                                                   wolfpack::plugin_gnss)
   wolfpack_warnings(imu_gnss_estimator)
   add_executable(imu_gnss imu_gnss/imu_gnss.cpp)
   target_link_libraries(imu_gnss PRIVATE imu_gnss_estimator)
@@ -97,17 +98,19 @@ endfunction()
 if(TARGET wolfpack::ceres AND TARGET wolfpack::json)
   # g2o pose graphs to SE-Sync's certified optimum: the 2D and 3D solves in one TU.
   wolfpack_add_application(pose_graph ESTIMATOR pose_graph_run
-                           LIBS wolfpack::ceres wolfpack::plugin_relative_pose wolfpack::plugin_odometry)
+                           LIBS wolfpack::ceres wolfpack::io wolfpack::plugin_relative_pose wolfpack::plugin_odometry)
   target_sources(pose_graph_run PRIVATE pose_graph/pose_graph_online.cpp)  # the online replay, its own TU
   # MRCLAM Dataset 6: planar landmark SLAM, the range bias self-calibrated.
   wolfpack_add_application(mrclam ESTIMATOR mrclam_estimator
-                           LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_odometry wolfpack::plugin_range_bearing)
+                           LIBS wolfpack::ceres wolfpack::json wolfpack::io wolfpack::plugin_odometry
+                                wolfpack::plugin_range_bearing)
   # A differential drive calibrated while it runs (the paper's Sec. V-B), simulated.
   wolfpack_add_application(diff_drive ESTIMATOR diff_drive_estimator
                            LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_odometry wolfpack::plugin_gnss)
   # Victoria Park end to end online.
   wolfpack_add_application(victoria_park ESTIMATOR victoria_park_estimator TEST_COST 40
-                           LIBS wolfpack::ceres wolfpack::json wolfpack::plugin_odometry wolfpack::plugin_range_bearing)
+                           LIBS wolfpack::ceres wolfpack::json wolfpack::io wolfpack::plugin_odometry
+                                wolfpack::plugin_range_bearing)
   if(WOLFPACK_BUILD_TESTS)
     add_test(NAME "examples: pose_graph solves the five benchmark sets" COMMAND pose_graph)
     set_tests_properties("examples: pose_graph solves the five benchmark sets" PROPERTIES

@@ -115,7 +115,7 @@ set(_euroc "${WOLFPACK_DATA_DIR}/euroc_v1_01_easy")
 set(_euroc_truth "${_euroc}/groundtruth_V1_01_easy_fullstate_20hz.csv")
 if(EXISTS "${_euroc_truth}" AND EXISTS "${_euroc}/mav0/imu0/data.csv")
   add_executable(euroc_table_writer euroc_table_writer.cpp)
-  target_link_libraries(euroc_table_writer PRIVATE wolfpack::wolfpack)
+  target_link_libraries(euroc_table_writer PRIVATE wolfpack::io)
   wolfpack_warnings(euroc_table_writer)
   set(_table "${CMAKE_CURRENT_BINARY_DIR}/euroc_v1_01_table.cpp")
   add_custom_command(OUTPUT "${_table}"

@@ -23,8 +23,9 @@ include(${PROJECT_SOURCE_DIR}/cmake/WolfpackTesting.cmake)
 # The test helpers' non-template parts (Catch2's Eigen printer, the Jacobian report), compiled once;
 # support/eigen_string.hpp is in both precompiled headers, so every test prints Eigen values through it.
 add_library(wolfpack_test_support STATIC support/test_support.cpp)
-# wolfpack::motion for every test: its WOLFPACK_MOTION_PRECOMPILED must match the precompiled headers.
-target_link_libraries(wolfpack_test_support PUBLIC wolfpack::wolfpack wolfpack::motion Catch2::Catch2)
+# wolfpack::motion and wolfpack::io for every test: their WOLFPACK_*_PRECOMPILED must match the
+# precompiled headers.
+target_link_libraries(wolfpack_test_support PUBLIC wolfpack::wolfpack wolfpack::motion wolfpack::io Catch2::Catch2)
 target_include_directories(wolfpack_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 wolfpack_test_flags(wolfpack_test_support)
 
@@ -43,14 +44,14 @@ foreach(_variant IN LISTS _pch_variants)
     set(_long "")
   endif()
   add_library(wolfpack_test_pch${_s} OBJECT pch_anchor.cpp)
-  target_link_libraries(wolfpack_test_pch${_s} PRIVATE wolfpack::motion Catch2::Catch2)
+  target_link_libraries(wolfpack_test_pch${_s} PRIVATE wolfpack::motion wolfpack::io Catch2::Catch2)
   target_precompile_headers(wolfpack_test_pch${_s} PRIVATE <Eigen/Core> <Eigen/Geometry> <catch2/catch.hpp>
                                                          "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp")
   wolfpack_test_flags(wolfpack_test_pch${_s} ${_long})
   if(TARGET wolfpack::ceres)
     # Linked like its users, so the definitions Ceres brings (GLOG_*) match and the .gch stays valid.
     add_library(wolfpack_test_pch_ceres${_s} OBJECT pch_anchor.cpp)
-    target_link_libraries(wolfpack_test_pch_ceres${_s} PRIVATE wolfpack::ceres Catch2::Catch2)
+    target_link_libraries(wolfpack_test_pch_ceres${_s} PRIVATE wolfpack::ceres wolfpack::io Catch2::Catch2)
     target_precompile_headers(wolfpack_test_pch_ceres${_s} PRIVATE <Eigen/Core> <Eigen/Geometry> <ceres/ceres.h>
                                                                   <catch2/catch.hpp>
                                                                   "${CMAKE_CURRENT_SOURCE_DIR}/support/eigen_string.hpp")

@@ -23,6 +23,7 @@
 //    shared/data/README.md): use the full-state file for frame-exact comparisons.
 #pragma once
 
+#include <wolfpack/io/detail/io_inline.hpp>
 #include <wolfpack/io/detail/text_lines.hpp>
 #include <wolfpack/io/error.hpp>
 #include <wolfpack/lie/so3.hpp>
@@ -67,24 +68,12 @@ struct EurocImuSensor {
   double acc_drift = 0;   // accelerometer_random_walk [m/s³/√Hz]
 };
 
-inline std::vector<EurocImuSample> readEurocImu(const std::string& path) {
-  return detail::readRows<7, EurocImuSample>(path, detail::Separator::kComma, detail::kNanoseconds,
-                                             [](TimeStamp t, const double (&v)[6], const std::string&) {
-    return EurocImuSample{t, Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Vector3d(v[3], v[4], v[5])};
-  });
-}
-
-inline std::vector<EurocState> readEurocGroundTruth(const std::string& path) {
-  return detail::readRows<17, EurocState>(path, detail::Separator::kComma, detail::kNanoseconds,
-                                          [](TimeStamp t, const double (&v)[16], const std::string&) {
-    return EurocState{t,
-                      Eigen::Vector3d(v[0], v[1], v[2]),
-                      Eigen::Quaterniond(v[3], v[4], v[5], v[6]).normalized(),
-                      Eigen::Vector3d(v[7], v[8], v[9]),
-                      Eigen::Vector3d(v[10], v[11], v[12]),
-                      Eigen::Vector3d(v[13], v[14], v[15])};
-  });
-}
+/// The IMU's `data.csv`: `t_ns, gyro (3), acc (3)`, time stamps strictly increasing.
+WOLFPACK_IO_INLINE std::vector<EurocImuSample> readEurocImu(const std::string& path);
+/// The full-state ground truth (`state_groundtruth_estimate0/data.csv`): t, p, q (w first), v, b_g, b_a.
+WOLFPACK_IO_INLINE std::vector<EurocState> readEurocGroundTruth(const std::string& path);
+/// The IMU's `sensor.yaml`: T_BS (4×4, row-major `data: [...]`), rate and the four noise figures.
+WOLFPACK_IO_INLINE EurocImuSensor readEurocImuSensor(const std::string& path);
 
 /// The ground truth at t (linear in p, v, biases; slerp in q). t must lie inside [front, back].
 inline EurocState interpolate(const std::vector<EurocState>& gt, TimeStamp t) {
@@ -103,8 +92,28 @@ inline EurocState interpolate(const std::vector<EurocState>& gt, TimeStamp t) {
                     a.b_a + f * (b.b_a - a.b_a)};
 }
 
-/// The IMU's `sensor.yaml`: T_BS (4×4, row-major `data: [...]`), rate and the four noise figures.
-inline EurocImuSensor readEurocImuSensor(const std::string& path) {
+#if WOLFPACK_IO_DEFINITIONS  // io/detail/io_inline.hpp
+
+WOLFPACK_IO_INLINE std::vector<EurocImuSample> readEurocImu(const std::string& path) {
+  return detail::readRows<7, EurocImuSample>(path, detail::Separator::kComma, detail::kNanoseconds,
+                                             [](TimeStamp t, const double (&v)[6], const std::string&) {
+    return EurocImuSample{t, Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Vector3d(v[3], v[4], v[5])};
+  });
+}
+
+WOLFPACK_IO_INLINE std::vector<EurocState> readEurocGroundTruth(const std::string& path) {
+  return detail::readRows<17, EurocState>(path, detail::Separator::kComma, detail::kNanoseconds,
+                                          [](TimeStamp t, const double (&v)[16], const std::string&) {
+    return EurocState{t,
+                      Eigen::Vector3d(v[0], v[1], v[2]),
+                      Eigen::Quaterniond(v[3], v[4], v[5], v[6]).normalized(),
+                      Eigen::Vector3d(v[7], v[8], v[9]),
+                      Eigen::Vector3d(v[10], v[11], v[12]),
+                      Eigen::Vector3d(v[13], v[14], v[15])};
+  });
+}
+
+WOLFPACK_IO_INLINE EurocImuSensor readEurocImuSensor(const std::string& path) {
   std::ifstream in = detail::openOrThrow(path);
   const std::string name = detail::baseName(path);
   std::string text = "\n", line;  // a leading newline: every key, the first one too, follows a '\n'
@@ -175,5 +184,7 @@ inline EurocImuSensor readEurocImuSensor(const std::string& path) {
                         "; last row 0 0 0 1)");
   return s;
 }
+
+#endif  // WOLFPACK_IO_DEFINITIONS
 
 }  // namespace wolfpack::io

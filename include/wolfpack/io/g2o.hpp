@@ -26,6 +26,7 @@
 //    with another rotation parameterization must convert it (plugins/relative_pose/pose_graph.hpp).
 #pragma once
 
+#include <wolfpack/io/detail/io_inline.hpp>
 #include <wolfpack/io/detail/text_lines.hpp>
 #include <wolfpack/io/error.hpp>
 
@@ -69,6 +70,14 @@ struct G2oReadOptions {
   double min_eigenvalue = 1e-9;     // relative to the largest, when repairing
 };
 
+/// The graph in `path` (the invariants above), or io::ReadError.
+WOLFPACK_IO_INLINE G2oGraph readG2o(const std::string& path, const G2oReadOptions& options = {});
+/// Writes the graph's vertices, then its edges (shortest round-trip text of each double).
+WOLFPACK_IO_INLINE void writeG2o(std::ostream& out, const G2oGraph& g, const std::string& name = "stream");
+WOLFPACK_IO_INLINE void writeG2o(const std::string& path, const G2oGraph& g);
+
+#if WOLFPACK_IO_DEFINITIONS  // io/detail/io_inline.hpp
+
 namespace detail {
 
 struct G2oTag {
@@ -105,7 +114,7 @@ inline Eigen::MatrixXd upperToSymmetric(const double* v, int n) {
 
 }  // namespace detail
 
-inline G2oGraph readG2o(const std::string& path, const G2oReadOptions& options = {}) {
+WOLFPACK_IO_INLINE G2oGraph readG2o(const std::string& path, const G2oReadOptions& options) {
   std::ifstream in = detail::openOrThrow(path);
   const std::string file = detail::baseName(path);
   G2oGraph g;
@@ -180,8 +189,7 @@ inline G2oGraph readG2o(const std::string& path, const G2oReadOptions& options =
   return g;
 }
 
-/// Writes the graph's vertices, then its edges (shortest round-trip text of each double).
-inline void writeG2o(std::ostream& out, const G2oGraph& g, const std::string& name = "stream") {
+WOLFPACK_IO_INLINE void writeG2o(std::ostream& out, const G2oGraph& g, const std::string& name) {
   if (g.dim != 2 && g.dim != 3) throw WriteError("wolfpack.io.value", name, "a graph of dimension 2 or 3, got " + std::to_string(g.dim));
   const int pose_size = g.dim == 2 ? 3 : 7, n = g.dim == 2 ? 3 : 6;
   std::string text;
@@ -213,8 +221,10 @@ inline void writeG2o(std::ostream& out, const G2oGraph& g, const std::string& na
   detail::writeAllOrThrow(out, text, name);
 }
 
-inline void writeG2o(const std::string& path, const G2oGraph& g) {
+WOLFPACK_IO_INLINE void writeG2o(const std::string& path, const G2oGraph& g) {
   detail::writeFileOrThrow(path, [&](std::ostream& out, const std::string& name) { writeG2o(out, g, name); });
 }
+
+#endif  // WOLFPACK_IO_DEFINITIONS
 
 }  // namespace wolfpack::io

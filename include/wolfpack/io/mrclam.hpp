@@ -24,6 +24,7 @@
 //  * Each robot's files start seconds before it moves; stamps are Unix seconds (ms resolution).
 #pragma once
 
+#include <wolfpack/io/detail/io_inline.hpp>
 #include <wolfpack/io/detail/text_lines.hpp>
 #include <wolfpack/io/error.hpp>
 #include <wolfpack/state/time_stamp.hpp>
@@ -83,6 +84,32 @@ struct MrclamDataset {
   }
 };
 
+/// The dataset folder `dir` (the files above).
+WOLFPACK_IO_INLINE MrclamDataset readMrclam(const std::string& dir);
+/// Its files one at a time.
+WOLFPACK_IO_INLINE std::vector<MrclamOdometry> readMrclamOdometry(const std::string& path);
+WOLFPACK_IO_INLINE std::vector<MrclamSighting> readMrclamMeasurements(const std::string& path);
+WOLFPACK_IO_INLINE std::vector<MrclamPose> readMrclamGroundtruth(const std::string& path);
+WOLFPACK_IO_INLINE std::map<int, int> readMrclamBarcodes(const std::string& path);  // barcode → subject
+WOLFPACK_IO_INLINE std::vector<MrclamLandmark> readMrclamLandmarks(const std::string& path);
+
+/// The ground truth at t: positions linear, the angle along the shorter arc; nullopt outside its span.
+inline std::optional<Eigen::Vector3d> groundTruthAt(const std::vector<MrclamPose>& gt, TimeStamp t) {
+  if (gt.empty() || t < gt.front().t || t > gt.back().t) return std::nullopt;
+  const auto it = std::lower_bound(gt.begin(), gt.end(), t, [](const MrclamPose& p, TimeStamp s) { return p.t < s; });
+  if (it->t == t) return it->pose;
+  const MrclamPose& a = *(it - 1);
+  const MrclamPose& b = *it;
+  const double u = (t - a.t).seconds() / (b.t - a.t).seconds();
+  constexpr double kTwoPi = 6.283185307179586;
+  const double dth = std::remainder(b.pose[2] - a.pose[2], kTwoPi);
+  Eigen::Vector3d p = a.pose + u * (b.pose - a.pose);
+  p[2] = std::remainder(a.pose[2] + u * dth, kTwoPi);
+  return p;
+}
+
+#if WOLFPACK_IO_DEFINITIONS  // io/detail/io_inline.hpp
+
 namespace detail {
 
 // Lines of N finite numbers with no time stamp (Barcodes.dat, Landmark_Groundtruth.dat).
@@ -117,14 +144,14 @@ inline int integerField(double v, int field, const std::string& where) {
 
 }  // namespace detail
 
-inline std::vector<MrclamOdometry> readMrclamOdometry(const std::string& path) {
+WOLFPACK_IO_INLINE std::vector<MrclamOdometry> readMrclamOdometry(const std::string& path) {
   return detail::readRows<3, MrclamOdometry>(
       path, detail::Separator::kWhitespace, detail::kSeconds,
       [](TimeStamp t, const double (&v)[2], const std::string&) { return MrclamOdometry{t, v[0], v[1]}; }, {},
       detail::StampOrder::kNonDecreasing);
 }
 
-inline std::vector<MrclamSighting> readMrclamMeasurements(const std::string& path) {
+WOLFPACK_IO_INLINE std::vector<MrclamSighting> readMrclamMeasurements(const std::string& path) {
   return detail::readRows<4, MrclamSighting>(
       path, detail::Separator::kWhitespace, detail::kSeconds,
       [](TimeStamp t, const double (&v)[3], const std::string& where) {
@@ -135,14 +162,14 @@ inline std::vector<MrclamSighting> readMrclamMeasurements(const std::string& pat
       {}, detail::StampOrder::kNonDecreasing);
 }
 
-inline std::vector<MrclamPose> readMrclamGroundtruth(const std::string& path) {
+WOLFPACK_IO_INLINE std::vector<MrclamPose> readMrclamGroundtruth(const std::string& path) {
   return detail::readRows<4, MrclamPose>(path, detail::Separator::kWhitespace, detail::kSeconds,
                                          [](TimeStamp t, const double (&v)[3], const std::string&) {
     return MrclamPose{t, Eigen::Vector3d(v[0], v[1], v[2])};
   });
 }
 
-inline std::map<int, int> readMrclamBarcodes(const std::string& path) {
+WOLFPACK_IO_INLINE std::map<int, int> readMrclamBarcodes(const std::string& path) {
   std::map<int, int> subject_of_barcode;
   std::map<int, int> barcode_of_subject;
   detail::forEachNumberRow<2>(path, [&](const double (&v)[2], const std::string& where) {
@@ -155,7 +182,7 @@ inline std::map<int, int> readMrclamBarcodes(const std::string& path) {
   return subject_of_barcode;
 }
 
-inline std::vector<MrclamLandmark> readMrclamLandmarks(const std::string& path) {
+WOLFPACK_IO_INLINE std::vector<MrclamLandmark> readMrclamLandmarks(const std::string& path) {
   std::vector<MrclamLandmark> out;
   detail::forEachNumberRow<5>(path, [&](const double (&v)[5], const std::string& where) {
     const int subject = detail::integerField(v[0], 1, where);
@@ -168,7 +195,7 @@ inline std::vector<MrclamLandmark> readMrclamLandmarks(const std::string& path) 
   return out;
 }
 
-inline MrclamDataset readMrclam(const std::string& dir) {
+WOLFPACK_IO_INLINE MrclamDataset readMrclam(const std::string& dir) {
   MrclamDataset d;
   d.subject_of_barcode = readMrclamBarcodes(dir + "/Barcodes.dat");
   d.landmarks = readMrclamLandmarks(dir + "/Landmark_Groundtruth.dat");
@@ -181,19 +208,6 @@ inline MrclamDataset readMrclam(const std::string& dir) {
   return d;
 }
 
-/// The ground truth at t: positions linear, the angle along the shorter arc; nullopt outside its span.
-inline std::optional<Eigen::Vector3d> groundTruthAt(const std::vector<MrclamPose>& gt, TimeStamp t) {
-  if (gt.empty() || t < gt.front().t || t > gt.back().t) return std::nullopt;
-  const auto it = std::lower_bound(gt.begin(), gt.end(), t, [](const MrclamPose& p, TimeStamp s) { return p.t < s; });
-  if (it->t == t) return it->pose;
-  const MrclamPose& a = *(it - 1);
-  const MrclamPose& b = *it;
-  const double u = (t - a.t).seconds() / (b.t - a.t).seconds();
-  constexpr double kTwoPi = 6.283185307179586;
-  const double dth = std::remainder(b.pose[2] - a.pose[2], kTwoPi);
-  Eigen::Vector3d p = a.pose + u * (b.pose - a.pose);
-  p[2] = std::remainder(a.pose[2] + u * dth, kTwoPi);
-  return p;
-}
+#endif  // WOLFPACK_IO_DEFINITIONS
 
 }  // namespace wolfpack::io

@@ -20,6 +20,7 @@
 // Problem::process, not to this reader.
 #pragma once
 
+#include <wolfpack/io/detail/io_inline.hpp>
 #include <wolfpack/io/detail/text_lines.hpp>
 #include <wolfpack/io/error.hpp>
 #include <wolfpack/state/time_stamp.hpp>
@@ -47,38 +48,12 @@ struct PositionFix {
   double sigma = 1.0;                           // [m], per axis
 };
 
-inline std::vector<PositionFix> readPositionFixes(const std::string& path) {
-  return detail::readRows<5, PositionFix>(path, detail::Separator::kComma, detail::kNanoseconds,
-                                          [](TimeStamp t, const double (&v)[4], const std::string& where) {
-    if (!(v[3] > 0)) throw ReadError("wolfpack.io.parse", where, "sigma must be > 0, got " + std::to_string(v[3]));
-    return PositionFix{t, Eigen::Vector3d(v[0], v[1], v[2]), v[3]};
-  }, "t_ns,x,y,z,sigma");
-}
-
+/// The fixes in `path`: `t_ns,x,y,z,sigma` lines, time stamps strictly increasing, sigma > 0.
+WOLFPACK_IO_INLINE std::vector<PositionFix> readPositionFixes(const std::string& path);
 /// Writes `# t_ns,x,y,z,sigma` and one line per fix (the shortest text of each double).
-inline void writePositionFixes(std::ostream& out, const std::vector<PositionFix>& fixes, const std::string& name = "stream") {
-  std::string text = "# t_ns,x,y,z,sigma\n";
-  for (std::size_t k = 0; k < fixes.size(); ++k) {
-    const std::string where = name + ":" + std::to_string(k + 2);
-    const PositionFix& f = fixes[k];
-    if (!f.p.allFinite() || !(f.sigma > 0) || !std::isfinite(f.sigma))
-      throw WriteError("wolfpack.io.value", where, "fix " + std::to_string(k) + " is not finite or has sigma <= 0");
-    if (k > 0 && f.t <= fixes[k - 1].t)
-      throw WriteError("wolfpack.io.value", where, "time stamp " + std::to_string(f.t.ns()) + " does not increase");
-    text += std::to_string(f.t.ns());
-    for (double v : {f.p.x(), f.p.y(), f.p.z(), f.sigma}) {
-      char buf[32];
-      text += ',';
-      text.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
-    }
-    text += '\n';
-  }
-  detail::writeAllOrThrow(out, text, name);
-}
-
-inline void writePositionFixes(const std::string& path, const std::vector<PositionFix>& fixes) {
-  detail::writeFileOrThrow(path, [&](std::ostream& out, const std::string& name) { writePositionFixes(out, fixes, name); });
-}
+WOLFPACK_IO_INLINE void writePositionFixes(std::ostream& out, const std::vector<PositionFix>& fixes,
+                                           const std::string& name = "stream");
+WOLFPACK_IO_INLINE void writePositionFixes(const std::string& path, const std::vector<PositionFix>& fixes);
 
 /// Fixes of an antenna at `lever` (body frame) on a ground truth (elements with t, p, q: io::EurocState):
 /// on the grid t0 + k/rate_hz, each at the first truth stamp at or after its grid time (1 ms early is
@@ -104,5 +79,41 @@ std::vector<PositionFix> synthesizeFixes(const std::vector<Truth>& truth, double
   }
   return fixes;
 }
+
+#if WOLFPACK_IO_DEFINITIONS  // io/detail/io_inline.hpp
+
+WOLFPACK_IO_INLINE std::vector<PositionFix> readPositionFixes(const std::string& path) {
+  return detail::readRows<5, PositionFix>(path, detail::Separator::kComma, detail::kNanoseconds,
+                                          [](TimeStamp t, const double (&v)[4], const std::string& where) {
+    if (!(v[3] > 0)) throw ReadError("wolfpack.io.parse", where, "sigma must be > 0, got " + std::to_string(v[3]));
+    return PositionFix{t, Eigen::Vector3d(v[0], v[1], v[2]), v[3]};
+  }, "t_ns,x,y,z,sigma");
+}
+
+WOLFPACK_IO_INLINE void writePositionFixes(std::ostream& out, const std::vector<PositionFix>& fixes, const std::string& name) {
+  std::string text = "# t_ns,x,y,z,sigma\n";
+  for (std::size_t k = 0; k < fixes.size(); ++k) {
+    const std::string where = name + ":" + std::to_string(k + 2);
+    const PositionFix& f = fixes[k];
+    if (!f.p.allFinite() || !(f.sigma > 0) || !std::isfinite(f.sigma))
+      throw WriteError("wolfpack.io.value", where, "fix " + std::to_string(k) + " is not finite or has sigma <= 0");
+    if (k > 0 && f.t <= fixes[k - 1].t)
+      throw WriteError("wolfpack.io.value", where, "time stamp " + std::to_string(f.t.ns()) + " does not increase");
+    text += std::to_string(f.t.ns());
+    for (double v : {f.p.x(), f.p.y(), f.p.z(), f.sigma}) {
+      char buf[32];
+      text += ',';
+      text.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+    }
+    text += '\n';
+  }
+  detail::writeAllOrThrow(out, text, name);
+}
+
+WOLFPACK_IO_INLINE void writePositionFixes(const std::string& path, const std::vector<PositionFix>& fixes) {
+  detail::writeFileOrThrow(path, [&](std::ostream& out, const std::string& name) { writePositionFixes(out, fixes, name); });
+}
+
+#endif  // WOLFPACK_IO_DEFINITIONS
 
 }  // namespace wolfpack::io

@@ -35,6 +35,7 @@
 //    does not reproduce the file's text.
 #pragma once
 
+#include <wolfpack/io/detail/io_inline.hpp>
 #include <wolfpack/io/detail/text_lines.hpp>
 #include <wolfpack/io/error.hpp>
 #include <wolfpack/lie/se2.hpp>
@@ -79,7 +80,17 @@ inline lie::SE2d planarPose(const TumPose& p) {
   return lie::SE2d(p.T_w_b.translation().x(), p.T_w_b.translation().y(), std::atan2(x_axis.y(), x_axis.x()));
 }
 
-inline std::vector<TumPose> readTum(const std::string& path) {
+/// The trajectory in `path` (the format above).
+WOLFPACK_IO_INLINE std::vector<TumPose> readTum(const std::string& path);
+/// Writes `# timestamp tx ty tz qx qy qz qw` and one line per pose. `name` is the file name used in
+/// error messages.
+WOLFPACK_IO_INLINE void writeTum(std::ostream& out, const std::vector<TumPose>& poses, const std::string& name = "stream");
+/// Writes the trajectory to `path` (created or truncated).
+WOLFPACK_IO_INLINE void writeTum(const std::string& path, const std::vector<TumPose>& poses);
+
+#if WOLFPACK_IO_DEFINITIONS  // io/detail/io_inline.hpp
+
+WOLFPACK_IO_INLINE std::vector<TumPose> readTum(const std::string& path) {
   return detail::readRows<8, TumPose>(
       path, detail::Separator::kCommaOrWhitespace, detail::kSeconds,
       [](TimeStamp t, const double (&v)[7], const std::string& where) {
@@ -107,9 +118,7 @@ inline void appendShortest(std::string& out, double v) {
 }
 }  // namespace detail
 
-/// Writes `# timestamp tx ty tz qx qy qz qw` and one line per pose. `name` is the file name used in
-/// error messages.
-inline void writeTum(std::ostream& out, const std::vector<TumPose>& poses, const std::string& name = "stream") {
+WOLFPACK_IO_INLINE void writeTum(std::ostream& out, const std::vector<TumPose>& poses, const std::string& name) {
   std::string text = "# timestamp tx ty tz qx qy qz qw\n";
   for (std::size_t k = 0; k < poses.size(); ++k) {
     const std::string where = name + ":" + std::to_string(k + 2);  // the line it would be written on
@@ -128,9 +137,10 @@ inline void writeTum(std::ostream& out, const std::vector<TumPose>& poses, const
   detail::writeAllOrThrow(out, text, name);
 }
 
-/// Writes the trajectory to `path` (created or truncated).
-inline void writeTum(const std::string& path, const std::vector<TumPose>& poses) {
+WOLFPACK_IO_INLINE void writeTum(const std::string& path, const std::vector<TumPose>& poses) {
   detail::writeFileOrThrow(path, [&](std::ostream& out, const std::string& name) { writeTum(out, poses, name); });
 }
+
+#endif  // WOLFPACK_IO_DEFINITIONS
 
 }  // namespace wolfpack::io

@@ -20,6 +20,7 @@
 // WARNING: the file has no time stamps; a consumer gives the poses its own (the example: 0.1 s apart).
 #pragma once
 
+#include <wolfpack/io/detail/io_inline.hpp>
 #include <wolfpack/io/detail/text_lines.hpp>
 #include <wolfpack/io/error.hpp>
 
@@ -52,7 +53,12 @@ struct VictoriaPark {
   std::vector<VpSighting> sightings;
 };
 
-inline VictoriaPark readVictoriaPark(const std::string& path) {
+/// The dataset in `path` (the records and invariants above).
+WOLFPACK_IO_INLINE VictoriaPark readVictoriaPark(const std::string& path);
+
+#if WOLFPACK_IO_DEFINITIONS  // io/detail/io_inline.hpp
+
+WOLFPACK_IO_INLINE VictoriaPark readVictoriaPark(const std::string& path) {
   std::ifstream in = detail::openOrThrow(path);
   const std::string name = detail::baseName(path);
   VictoriaPark vp;
@@ -121,5 +127,7 @@ inline VictoriaPark readVictoriaPark(const std::string& path) {
   if (in.bad()) throw ReadError("wolfpack.io.file", path, "read error");
   return vp;
 }
+
+#endif  // WOLFPACK_IO_DEFINITIONS
 
 }  // namespace wolfpack::io

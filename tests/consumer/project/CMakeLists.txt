@@ -63,6 +63,14 @@ endif()
 target_sources(consumer PRIVATE motion.cpp)
 target_link_libraries(consumer PRIVATE wolfpack::motion)
 
+# wolfpack::io is a compiled library (the readers and writers of io/): its archive is installed and
+# links, and linking it switches the io/ headers to declarations.
+if(NOT TARGET wolfpack::io)
+  message(FATAL_ERROR "the installed wolfpack has no wolfpack::io")
+endif()
+target_sources(consumer PRIVATE io.cpp)
+target_link_libraries(consumer PRIVATE wolfpack::io)
+
 # wolfpack::ceres is a compiled library: its archive is installed and links.
 if(TARGET wolfpack::ceres)
   target_sources(consumer PRIVATE ceres.cpp)

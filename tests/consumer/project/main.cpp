@@ -10,6 +10,7 @@
 std::size_t driveWithPlugins();  // plugins.cpp
 bool ceresLibraryWorks();         // ceres.cpp
 bool motionLibraryWorks();        // motion.cpp
+bool ioLibraryWorks();            // io.cpp
 
 int main() {
   std::printf("consumer built against the installed wolfpack %s\n", WOLFPACK_CONSUMER_VERSION);
@@ -20,6 +21,8 @@ int main() {
   std::printf("the installed wolfpack::ceres library links and runs\n");
   if (!motionLibraryWorks()) return 1;
   std::printf("the installed wolfpack::motion library links and runs\n");
+  if (!ioLibraryWorks()) return 1;
+  std::printf("the installed wolfpack::io library links and runs\n");
 #ifdef WOLFPACK_CONSUMER_HAS_SO3
   using wolfpack::lie::SO3d;
   const SO3d::Tangent tau(0.1, -0.2, 0.3);
